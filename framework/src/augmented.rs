@@ -1,0 +1,106 @@
+//! [`Augmented`]: a model with its integrals turned into states and its
+//! prescribed outputs turned into boundary rows.
+//!
+//! Every integral `I_j = ∫ₐᵇ q_j dx` becomes a state `Q_j' = q_j`, `Q_j(a) = 0`,
+//! so `I_j = Q_j(b)` is integrated to the order of the discretisation. A
+//! prescribed output `o_i = v_i` adds the row `o_i − v_i = 0` and a parameter
+//! named like the output that holds `v_i` (so it can be continued), and it
+//! needs one more free parameter. The solvers only ever see this wrapper, so a
+//! model with no integrals and no prescribed outputs passes through unchanged.
+
+use crate::model::{Model, Parameter};
+use crate::scalar::Scalar;
+
+/// A model with integrals as extra states and prescribed outputs as extra rows.
+#[derive(Clone, Debug)]
+pub struct Augmented<M> {
+    /// The wrapped model.
+    pub inner: M,
+    /// Indices into `inner.outputs()` of the prescribed outputs, in order.
+    pub prescribed: Vec<usize>,
+}
+
+impl<M: Model> Augmented<M> {
+    /// Wrap a model with no output prescribed.
+    pub fn new(inner: M) -> Self {
+        Self {
+            inner,
+            prescribed: Vec::new(),
+        }
+    }
+
+    /// Number of parameters of the inner model.
+    pub fn inner_parameters(&self) -> usize {
+        self.inner.parameters().len()
+    }
+
+    fn inner_outputs<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D]) -> Vec<D> {
+        let m = self.inner.states();
+        let mut o = vec![D::from(0.0); self.inner.outputs().len()];
+        let integrals: Vec<D> = (m..self.states()).map(|j| yb[j] - ya[j]).collect();
+        self.inner.output(&ya[..m], &yb[..m], p, &integrals, &mut o);
+        o
+    }
+}
+
+impl<M: Model> Model for Augmented<M> {
+    fn states(&self) -> usize {
+        self.inner.states() + self.inner.integrals()
+    }
+
+    fn domain(&self) -> (f64, f64) {
+        self.inner.domain()
+    }
+
+    fn parameters(&self) -> Vec<Parameter> {
+        let names = self.inner.outputs();
+        let mut params = self.inner.parameters();
+        params.extend(
+            self.prescribed
+                .iter()
+                .map(|&i| Parameter::new(names[i].clone(), 0.0)),
+        );
+        params
+    }
+
+    fn boundary_conditions(&self) -> usize {
+        self.inner.boundary_conditions() + self.inner.integrals() + self.prescribed.len()
+    }
+
+    fn rhs<D: Scalar>(&self, x: f64, y: &[D], p: &[D], dy: &mut [D]) {
+        let m = self.inner.states();
+        self.inner.rhs(x, &y[..m], p, &mut dy[..m]);
+        self.inner.integrand(x, &y[..m], p, &mut dy[m..]);
+    }
+
+    fn boundary<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], r: &mut [D]) {
+        let m = self.inner.states();
+        let nb = self.inner.boundary_conditions();
+        let ni = self.inner.integrals();
+        self.inner.boundary(&ya[..m], &yb[..m], p, &mut r[..nb]);
+        for j in 0..ni {
+            r[nb + j] = ya[m + j];
+        }
+        if !self.prescribed.is_empty() {
+            let o = self.inner_outputs(ya, yb, p);
+            let first_target = self.inner_parameters();
+            for (i, &which) in self.prescribed.iter().enumerate() {
+                r[nb + ni + i] = o[which] - p[first_target + i];
+            }
+        }
+    }
+
+    fn state_names(&self) -> Vec<String> {
+        let mut names = self.inner.state_names();
+        names.extend((0..self.inner.integrals()).map(|j| format!("integral{j}")));
+        names
+    }
+
+    fn outputs(&self) -> Vec<String> {
+        self.inner.outputs()
+    }
+
+    fn output<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], _integrals: &[D], o: &mut [D]) {
+        o.copy_from_slice(&self.inner_outputs(ya, yb, p));
+    }
+}

@@ -1,0 +1,260 @@
+//! The block Jacobian of a discretised BVP and its assembly by forward-mode
+//! dual numbers.
+//!
+//! Each interval residual depends on `2m + k` local unknowns (the two end
+//! nodes and the `k` active parameters), so one evaluation of the residual
+//! with a vector dual number of that width gives the whole local block: the
+//! sparsity of the stencil is the seeding. Widths are rounded up to a few
+//! size classes (4, 8, 16, 32) to bound monomorphisation; wider blocks are
+//! done in several passes. The derivative with respect to a continued
+//! parameter is just one more seeded direction.
+
+use num_dual::DualSVec64;
+
+use crate::discretise::Scheme;
+use crate::mesh::Mesh;
+use crate::model::Model;
+
+/// The Jacobian of a discretised BVP in block form (see [`crate::discretise`]).
+#[derive(Clone, Debug, Default)]
+pub struct Jacobian {
+    /// States per node `m`.
+    pub states: usize,
+    /// Number of intervals `N`.
+    pub intervals: usize,
+    /// Active (free or continued) parameters `k`.
+    pub params: usize,
+    /// Boundary rows.
+    pub boundary_rows: usize,
+    /// `N` row-major blocks of `m × (2m + k)`: `[∂r_i/∂y_i, ∂r_i/∂y_{i+1}, ∂r_i/∂p]`.
+    pub blocks: Vec<f64>,
+    /// Row-major `boundary_rows × (2m + k)`: `[∂g/∂y_0, ∂g/∂y_N, ∂g/∂p]`.
+    pub boundary: Vec<f64>,
+    /// Number of dense extra rows.
+    pub extra_rows: usize,
+    /// Row-major `extra_rows × columns()`.
+    pub extra: Vec<f64>,
+}
+
+impl Jacobian {
+    /// A zero Jacobian with the given shape.
+    pub fn zeros(states: usize, intervals: usize, params: usize, boundary_rows: usize) -> Self {
+        let w = 2 * states + params;
+        Self {
+            states,
+            intervals,
+            params,
+            boundary_rows,
+            blocks: vec![0.0; intervals * states * w],
+            boundary: vec![0.0; boundary_rows * w],
+            extra_rows: 0,
+            extra: Vec::new(),
+        }
+    }
+
+    /// Width `2m + k` of a local block.
+    pub fn local_width(&self) -> usize {
+        2 * self.states + self.params
+    }
+
+    /// Number of unknowns (columns).
+    pub fn columns(&self) -> usize {
+        (self.intervals + 1) * self.states + self.params
+    }
+
+    /// Number of rows.
+    pub fn rows(&self) -> usize {
+        self.intervals * self.states + self.boundary_rows + self.extra_rows
+    }
+
+    /// Set the dense extra rows (each of length `columns()`).
+    pub fn set_extra_rows(&mut self, rows: &[&[f64]]) {
+        self.extra_rows = rows.len();
+        self.extra.clear();
+        for r in rows {
+            self.extra.extend_from_slice(r);
+        }
+    }
+
+    /// Global column of local column `c` of interval `i`.
+    pub fn interval_column(&self, i: usize, c: usize) -> usize {
+        let m = self.states;
+        if c < 2 * m {
+            i * m + c
+        } else {
+            (self.intervals + 1) * m + (c - 2 * m)
+        }
+    }
+
+    /// Global column of local column `c` of the boundary block.
+    pub fn boundary_column(&self, c: usize) -> usize {
+        let m = self.states;
+        if c < m {
+            c
+        } else if c < 2 * m {
+            self.intervals * m + (c - m)
+        } else {
+            (self.intervals + 1) * m + (c - 2 * m)
+        }
+    }
+
+    /// Calls `visit(row, column, value)` for every stored entry.
+    pub fn for_each(&self, mut visit: impl FnMut(usize, usize, f64)) {
+        let (m, w) = (self.states, self.local_width());
+        for i in 0..self.intervals {
+            for r in 0..m {
+                for c in 0..w {
+                    visit(i * m + r, self.interval_column(i, c), self.blocks[(i * m + r) * w + c]);
+                }
+            }
+        }
+        let base = self.intervals * m;
+        for r in 0..self.boundary_rows {
+            for c in 0..w {
+                visit(base + r, self.boundary_column(c), self.boundary[r * w + c]);
+            }
+        }
+        let base = base + self.boundary_rows;
+        let n = self.columns();
+        for r in 0..self.extra_rows {
+            for c in 0..n {
+                visit(base + r, c, self.extra[r * n + c]);
+            }
+        }
+    }
+
+    /// `out = J v`.
+    pub fn apply(&self, v: &[f64], out: &mut [f64]) {
+        out.iter_mut().for_each(|o| *o = 0.0);
+        self.for_each(|r, c, a| out[r] += a * v[c]);
+    }
+
+    /// Row magnitudes `Σ_j |J_rj| (|u_j| + floor)`: the size of the terms that
+    /// cancel in each residual row, used to make the residual test scale-free.
+    pub fn row_magnitudes(&self, u: &[f64], floor: f64) -> Vec<f64> {
+        let mut out = vec![0.0; self.rows()];
+        self.for_each(|r, c, a| out[r] += a.abs() * (u[c].abs() + floor));
+        out
+    }
+}
+
+/// What the assembler needs to know about a discretised problem.
+pub(crate) struct Assembly<'a, M> {
+    pub model: &'a M,
+    pub mesh: &'a Mesh,
+    pub scheme: Scheme,
+    pub params: &'a [f64],
+    pub active: &'a [usize],
+}
+
+impl<M: Model> Assembly<'_, M> {
+    /// Fill `jac` (already shaped) at the unknowns `u`.
+    pub fn jacobian(&self, u: &[f64], jac: &mut Jacobian) {
+        let w = jac.local_width();
+        match w {
+            0..=4 => self.assemble::<4>(u, jac),
+            5..=8 => self.assemble::<8>(u, jac),
+            9..=16 => self.assemble::<16>(u, jac),
+            _ => self.assemble::<32>(u, jac),
+        }
+    }
+
+    fn assemble<const N: usize>(&self, u: &[f64], jac: &mut Jacobian) {
+        let m = self.model.states();
+        let k = self.active.len();
+        let w = 2 * m + k;
+        let n = self.mesh.intervals();
+        let x = self.mesh.nodes();
+        let zero = DualSVec64::<N>::from(0.0);
+        let mut p: Vec<DualSVec64<N>> = self.params.iter().map(|&v| v.into()).collect();
+        let mut ya = vec![zero; m];
+        let mut yb = vec![zero; m];
+        let mut scratch = vec![zero; self.scheme.scratch(m)];
+        let mut out = vec![zero; m.max(jac.boundary_rows)];
+        let pbase = (n + 1) * m;
+        let seed_locals = |lo: usize,
+                           a: &[f64],
+                           b: &[f64],
+                           ya: &mut [DualSVec64<N>],
+                           yb: &mut [DualSVec64<N>],
+                           p: &mut [DualSVec64<N>]| {
+            for j in 0..m {
+                ya[j] = seed::<N>(a[j], j, lo);
+                yb[j] = seed::<N>(b[j], m + j, lo);
+            }
+            for (s, &idx) in self.active.iter().enumerate() {
+                p[idx] = seed::<N>(u[pbase + s], 2 * m + s, lo);
+            }
+        };
+        for i in 0..n {
+            for lo in (0..w).step_by(N) {
+                seed_locals(lo, &u[i * m..(i + 1) * m], &u[(i + 1) * m..(i + 2) * m], &mut ya, &mut yb, &mut p);
+                self.scheme.interval_residual(
+                    self.model, x[i], x[i + 1], &ya, &yb, &p, &mut scratch, &mut out[..m],
+                );
+                for r in 0..m {
+                    extract(&out[r], lo, w, &mut jac.blocks[(i * m + r) * w..(i * m + r + 1) * w]);
+                }
+            }
+        }
+        let nb = jac.boundary_rows;
+        for lo in (0..w).step_by(N) {
+            seed_locals(lo, &u[..m], &u[n * m..(n + 1) * m], &mut ya, &mut yb, &mut p);
+            self.model.boundary(&ya, &yb, &p, &mut out[..nb]);
+            for r in 0..nb {
+                extract(&out[r], lo, w, &mut jac.boundary[r * w..(r + 1) * w]);
+            }
+        }
+    }
+
+    /// The residual at `u` (interval rows, then boundary rows).
+    pub fn residual(&self, u: &[f64], r: &mut [f64]) {
+        let m = self.model.states();
+        let n = self.mesh.intervals();
+        let x = self.mesh.nodes();
+        let p = self.params_at(u);
+        let mut scratch = vec![0.0; self.scheme.scratch(m)];
+        for i in 0..n {
+            self.scheme.interval_residual(
+                self.model,
+                x[i],
+                x[i + 1],
+                &u[i * m..(i + 1) * m],
+                &u[(i + 1) * m..(i + 2) * m],
+                &p,
+                &mut scratch,
+                &mut r[i * m..(i + 1) * m],
+            );
+        }
+        let nb = self.model.boundary_conditions();
+        self.model.boundary(&u[..m], &u[n * m..(n + 1) * m], &p, &mut r[n * m..n * m + nb]);
+    }
+
+    /// All parameter values, with the active ones taken from the tail of `u`.
+    pub fn params_at(&self, u: &[f64]) -> Vec<f64> {
+        let base = (self.mesh.intervals() + 1) * self.model.states();
+        let mut p = self.params.to_vec();
+        for (s, &idx) in self.active.iter().enumerate() {
+            p[idx] = u[base + s];
+        }
+        p
+    }
+}
+
+#[inline]
+fn seed<const N: usize>(value: f64, local: usize, lo: usize) -> DualSVec64<N> {
+    if local >= lo && local < lo + N {
+        DualSVec64::<N>::from_re(value).derivative(local - lo)
+    } else {
+        value.into()
+    }
+}
+
+#[inline]
+fn extract<const N: usize>(d: &DualSVec64<N>, lo: usize, w: usize, row: &mut [f64]) {
+    let hi = (lo + N).min(w);
+    match &d.eps.0 {
+        Some(v) => row[lo..hi].copy_from_slice(&v.as_slice()[..hi - lo]),
+        None => row[lo..hi].iter_mut().for_each(|e| *e = 0.0),
+    }
+}
