@@ -82,6 +82,16 @@ pub enum SetupError {
         /// Free parameters given.
         free: usize,
     },
+    /// An option or parameter outside its allowed range.
+    #[error("{name} = {value} is outside {range}")]
+    OutOfRange {
+        /// What is out of range.
+        name: String,
+        /// Its value.
+        value: f64,
+        /// The allowed range.
+        range: String,
+    },
     /// A parameter value is NaN or infinite.
     #[error("parameter `{name}` = {value} is not finite")]
     NonFinite {

@@ -23,6 +23,7 @@
 #![warn(missing_docs)]
 
 pub mod augmented;
+pub mod continuation;
 
 pub mod discretise;
 pub mod error;
@@ -31,6 +32,7 @@ pub mod linalg;
 pub mod mesh;
 pub mod model;
 pub mod newton;
+pub mod observe;
 
 pub mod problem;
 pub mod scalar;
@@ -42,6 +44,10 @@ pub use scalar::Scalar;
 
 /// The names most programs need.
 pub mod prelude {
+    pub use crate::continuation::{
+        Branch, BranchPoint, ContinuationOptions, Natural, Palc, SpecialKind, SpecialPoint, StopReason,
+    };
+    pub use crate::observe::{Flow, Observer};
     pub use crate::discretise::Scheme;
     pub use crate::error::{NewtonError, SetupError, SolveError};
     pub use crate::mesh::Mesh;

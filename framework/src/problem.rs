@@ -29,6 +29,8 @@ pub enum Guess<'a> {
     Function(&'a dyn Fn(f64) -> Vec<f64>),
     /// A previous solution, interpolated onto the current mesh.
     Solution(&'a Solution),
+    /// Node-major values of all states on the current mesh.
+    Values(&'a [f64]),
 }
 
 impl<M: Model> BvpProblem<M> {
@@ -229,6 +231,15 @@ impl<M: Model> BvpProblem<M> {
                     }
                     values.extend(s.at(x));
                 }
+                Guess::Values(v) => {
+                    if v.len() != m * self.mesh.nodes().len() {
+                        return Err(SetupError::GuessShape {
+                            got: v.len(),
+                            expected: m * self.mesh.nodes().len(),
+                        });
+                    }
+                    return Ok(v.to_vec());
+                }
             }
         }
         Ok(values)
@@ -253,11 +264,15 @@ impl<M: Model> BvpProblem<M> {
         let system = self.discretised(&self.free);
         let mut solver = LinearSolver::new(options.linear_algebra);
         let report = newton::solve(&system, u0, options, &mut solver)?;
-        Ok(self.solution_from(&report.last_iterate, &self.free, report.iterations))
+        let mut solution = self.solution_from(&report.last_iterate, &self.free);
+        solution.newton_iterations = report.iterations;
+        solution.newton_residual = report.residual_norms.last().copied().unwrap_or(f64::NAN);
+        Ok(solution)
     }
 
     /// Build a [`Solution`] from an unknown vector `u` of the system with the given active parameters.
-    pub fn solution_from(&self, u: &[f64], active: &[usize], newton_iterations: usize) -> Solution {
+    /// (`newton_iterations` is 0 and `newton_residual` NaN until a solver fills them.)
+    pub fn solution_from(&self, u: &[f64], active: &[usize]) -> Solution {
         let m = self.model.states();
         let nodes = self.mesh.nodes().len();
         let mut params = self.values.clone();
@@ -281,7 +296,8 @@ impl<M: Model> BvpProblem<M> {
             params,
             output_names: self.model.outputs(),
             outputs,
-            newton_iterations,
+            newton_iterations: 0,
+            newton_residual: f64::NAN,
         }
     }
 
@@ -423,6 +439,8 @@ pub struct Solution {
     pub outputs: Vec<f64>,
     /// Newton iterations used.
     pub newton_iterations: usize,
+    /// Final scaled residual norm of the Newton run.
+    pub newton_residual: f64,
 }
 
 impl Solution {

@@ -1,0 +1,187 @@
+//! Results of a continuation run: [`Branch`], its points and special points.
+
+use std::io::Write;
+
+use super::fold::LocatedFold;
+
+/// One accepted point of a branch.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct BranchPoint {
+    /// Value of the continued parameter.
+    pub parameter: f64,
+    /// Values of the free parameters (in [`Branch::free_names`] order).
+    pub free: Vec<f64>,
+    /// Outputs (in [`Branch::output_names`] order).
+    pub outputs: Vec<f64>,
+    /// Parameter component of the unit tangent (its sign change marks a fold).
+    pub tangent_parameter: f64,
+    /// Arclength step that reached this point.
+    pub ds: f64,
+    /// Corrector iterations.
+    pub newton_iterations: usize,
+    /// Stability, if the start's was given (flips at each fold).
+    pub stable: Option<bool>,
+}
+
+/// What kind of special point.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub enum SpecialKind {
+    /// A fold (limit point) in the continued parameter.
+    Fold,
+    /// An extremum of an output along the branch, i.e. a fold of the problem
+    /// with that output prescribed (the pull-off force of a force-controlled test).
+    OutputExtremum {
+        /// The output.
+        output: String,
+    },
+    /// A cusp on a fold curve, where two folds meet and vanish.
+    Cusp,
+}
+
+/// How well a special point is known.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub enum Location {
+    /// Located by Newton on the extended system.
+    Converged {
+        /// Scaled residual at the end.
+        residual: f64,
+        /// Newton iterations.
+        iterations: usize,
+    },
+    /// Only bracketed by two branch points (location off or failed).
+    Bracketed {
+        /// Why it was not located.
+        reason: String,
+    },
+}
+
+/// A special point of a branch.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SpecialPoint {
+    /// Its kind.
+    pub kind: SpecialKind,
+    /// It lies between branch points `index − 1` and `index`.
+    pub index: usize,
+    /// Value of the continued parameter there.
+    pub parameter: f64,
+    /// Free parameters there.
+    pub free: Vec<f64>,
+    /// Outputs there.
+    pub outputs: Vec<f64>,
+    /// Located or only bracketed.
+    pub location: Location,
+    /// Stability of the branch just before it, if known.
+    pub stable_before: Option<bool>,
+    /// The located point with its extended-system solution (located points only).
+    #[serde(skip)]
+    pub located: Option<Box<LocatedFold>>,
+}
+
+/// Why a run ended normally.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub enum StopReason {
+    /// `max_steps` reached.
+    MaxSteps,
+    /// The parameter left its bounds.
+    ParameterBound,
+    /// An output left its bounds.
+    OutputBound {
+        /// The output.
+        output: String,
+    },
+    /// The observer asked to stop.
+    StoppedByObserver,
+}
+
+/// A computed branch.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Branch {
+    /// Continued parameter.
+    pub parameter_name: String,
+    /// Free parameters.
+    pub free_names: Vec<String>,
+    /// Outputs.
+    pub output_names: Vec<String>,
+    /// The accepted points in order.
+    pub points: Vec<BranchPoint>,
+    /// Special points in order of discovery.
+    pub specials: Vec<SpecialPoint>,
+    /// Why it ended (`None` while running or after a failure).
+    pub stop: Option<StopReason>,
+}
+
+impl Branch {
+    /// An empty branch.
+    pub fn new(parameter_name: String, free_names: Vec<String>, output_names: Vec<String>) -> Self {
+        Self {
+            parameter_name,
+            free_names,
+            output_names,
+            points: Vec::new(),
+            specials: Vec::new(),
+            stop: None,
+        }
+    }
+
+    /// Special points of one kind.
+    pub fn specials_of(&self, kind: &SpecialKind) -> impl Iterator<Item = &SpecialPoint> {
+        let kind = kind.clone();
+        self.specials.iter().filter(move |s| s.kind == kind)
+    }
+
+    /// CSV header: parameter, free parameters, outputs, then bookkeeping.
+    pub fn csv_header(&self) -> String {
+        let mut cols = vec![self.parameter_name.clone()];
+        cols.extend(self.free_names.iter().cloned());
+        cols.extend(self.output_names.iter().cloned());
+        cols.extend(["ds", "newton_iterations", "stable"].map(String::from));
+        cols.join(",")
+    }
+
+    /// One CSV row for a point.
+    pub fn csv_row(point: &BranchPoint) -> String {
+        let mut cols = vec![format!("{:.12e}", point.parameter)];
+        cols.extend(point.free.iter().map(|v| format!("{v:.12e}")));
+        cols.extend(point.outputs.iter().map(|v| format!("{v:.12e}")));
+        cols.push(format!("{:.3e}", point.ds));
+        cols.push(point.newton_iterations.to_string());
+        cols.push(match point.stable {
+            Some(true) => "1".into(),
+            Some(false) => "0".into(),
+            None => String::new(),
+        });
+        cols.join(",")
+    }
+
+    /// Write the branch as CSV.
+    ///
+    /// # Errors
+    /// I/O errors of the writer.
+    pub fn write_csv(&self, mut w: impl Write) -> std::io::Result<()> {
+        writeln!(w, "{}", self.csv_header())?;
+        for p in &self.points {
+            writeln!(w, "{}", Self::csv_row(p))?;
+        }
+        Ok(())
+    }
+}
+
+/// A continuation run that failed: the branch so far and the diagnosis.
+#[derive(Debug, Clone, thiserror::Error)]
+#[error("continuation failed after {} points at {}: {reason} (step {ds:.3e})", .branch.points.len(), last_parameter(.branch))]
+pub struct ContinuationError {
+    /// Everything computed before the failure.
+    pub branch: Branch,
+    /// What went wrong.
+    pub reason: String,
+    /// The step size at the failure.
+    pub ds: f64,
+}
+
+fn last_parameter(branch: &Branch) -> String {
+    branch
+        .points
+        .last()
+        .map(|p| format!("{} = {}", branch.parameter_name, p.parameter))
+        .unwrap_or_else(|| "the start".into())
+}

@@ -1,0 +1,232 @@
+//! Fold location by Newton on the Moore–Spence extended system, built as a
+//! [`Model`] so that the same discretisation, Jacobian seeding and Newton
+//! solve it.
+//!
+//! For `F(u, λ) = 0` the extended system is
+//!
+//! ```text
+//! F(u, λ) = 0,   F_u(u, λ) φ = 0,   ⟨φ, φ⟩ = 1,
+//! ```
+//!
+//! posed at the level of the BVP: states `(y, φ, ψ)` with `φ' = f_y φ + f_p φ_p`
+//! (the variational equation, obtained by evaluating the model once with a
+//! nested dual number), linearised boundary rows, and `ψ' = φ·φ`,
+//! `ψ(a) = 0`, `ψ(b) + |φ_p|² = 1`. Collocation and the box scheme commute
+//! with linearisation, so the discrete solution is exactly the fold of the
+//! discretised problem. Applied to a fold curve it locates cusps.
+
+use num_dual::Dual;
+
+use crate::augmented::Augmented;
+use crate::error::SolveError;
+use crate::model::{Model, Parameter};
+use crate::newton::NewtonOptions;
+use crate::problem::{BvpProblem, Guess, Solution};
+use crate::scalar::Scalar;
+
+/// The Moore–Spence extended system of `inner` (see the module docs).
+#[derive(Clone, Debug)]
+pub struct FoldModel<M> {
+    inner: Augmented<M>,
+    /// Inner parameters that are unknowns: each gets a null-vector component.
+    perturbed: Vec<usize>,
+    inner_parameters: Vec<Parameter>,
+}
+
+impl<M: Model> FoldModel<M> {
+    /// The extended system of `inner`, whose parameters `perturbed` are unknowns.
+    pub fn new(inner: Augmented<M>, perturbed: Vec<usize>) -> Self {
+        let inner_parameters = inner.parameters();
+        Self {
+            inner,
+            perturbed,
+            inner_parameters,
+        }
+    }
+
+    fn lift<D: Scalar>(&self, y: &[D], phi: &[D], p: &[D]) -> (Vec<Dual<D>>, Vec<Dual<D>>) {
+        let n_inner = self.inner_parameters.len();
+        let yd = y.iter().zip(phi).map(|(&v, &d)| Dual::new(v, d)).collect();
+        let mut pd: Vec<Dual<D>> = p[..n_inner].iter().map(|&v| Dual::new(v, D::from(0.0))).collect();
+        for (s, &i) in self.perturbed.iter().enumerate() {
+            pd[i].eps = p[n_inner + s];
+        }
+        (yd, pd)
+    }
+}
+
+impl<M: Model> Model for FoldModel<M> {
+    fn states(&self) -> usize {
+        2 * self.inner.states() + 1
+    }
+
+    fn domain(&self) -> (f64, f64) {
+        self.inner.domain()
+    }
+
+    fn parameters(&self) -> Vec<Parameter> {
+        let mut params = self.inner_parameters.clone();
+        params.extend(
+            self.perturbed
+                .iter()
+                .map(|&i| Parameter::new(format!("phi:{}", self.inner_parameters[i].name), 0.0)),
+        );
+        params
+    }
+
+    fn boundary_conditions(&self) -> usize {
+        2 * self.inner.boundary_conditions() + 2
+    }
+
+    fn rhs<D: Scalar>(&self, x: f64, y: &[D], p: &[D], dy: &mut [D]) {
+        let m = self.inner.states();
+        let (yd, pd) = self.lift(&y[..m], &y[m..2 * m], p);
+        let mut out = vec![Dual::new(D::from(0.0), D::from(0.0)); m];
+        self.inner.rhs(x, &yd, &pd, &mut out);
+        for j in 0..m {
+            dy[j] = out[j].re;
+            dy[m + j] = out[j].eps;
+        }
+        dy[2 * m] = y[m..2 * m].iter().fold(D::from(0.0), |acc, &v| acc + v * v);
+    }
+
+    fn boundary<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], r: &mut [D]) {
+        let m = self.inner.states();
+        let nb = self.inner.boundary_conditions();
+        let (ad, pd) = self.lift(&ya[..m], &ya[m..2 * m], p);
+        let (bd, _) = self.lift(&yb[..m], &yb[m..2 * m], p);
+        let mut out = vec![Dual::new(D::from(0.0), D::from(0.0)); nb];
+        self.inner.boundary(&ad, &bd, &pd, &mut out);
+        for j in 0..nb {
+            r[j] = out[j].re;
+            r[nb + j] = out[j].eps;
+        }
+        let n_inner = self.inner_parameters.len();
+        let phi_p: D = p[n_inner..].iter().fold(D::from(0.0), |acc, &v| acc + v * v);
+        r[2 * nb] = ya[2 * m];
+        r[2 * nb + 1] = yb[2 * m] + phi_p - 1.0;
+    }
+
+    fn outputs(&self) -> Vec<String> {
+        self.inner.outputs()
+    }
+
+    fn output<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], integrals: &[D], o: &mut [D]) {
+        let m = self.inner.states();
+        self.inner.output(&ya[..m], &yb[..m], p, integrals, o);
+    }
+}
+
+/// A located fold.
+#[derive(Clone, Debug)]
+pub struct LocatedFold {
+    /// The solution of the original problem at the fold (the fold parameter set).
+    pub solution: Solution,
+    /// Value of the fold parameter.
+    pub parameter: f64,
+    /// Newton iterations on the extended system.
+    pub iterations: usize,
+    /// Final scaled residual.
+    pub residual: f64,
+    /// The solution of the extended system (states, null vector, normalisation).
+    pub extended: Solution,
+}
+
+/// Build the extended problem of `problem` for a fold in parameter `lambda`,
+/// starting from nodal values `values` (all states), the free-parameter and
+/// fold-parameter values `params` (all of them) and the null-vector guess
+/// `phi` (nodal part, then one entry per free parameter).
+pub fn extended_problem<M: Model + Clone>(
+    problem: &BvpProblem<M>,
+    lambda: usize,
+) -> Result<BvpProblem<FoldModel<M>>, crate::error::SetupError> {
+    let free = problem.free_parameters().to_vec();
+    let fold = FoldModel::new(problem.model().clone(), free.clone());
+    let mut extended = BvpProblem::new(fold, problem.scheme, problem.mesh.clone())?;
+    let names = problem.parameter_names().to_vec();
+    let n_inner = names.len();
+    extended.set_values(
+        &problem
+            .parameter_values()
+            .iter()
+            .copied()
+            .chain(std::iter::repeat_n(0.0, free.len()))
+            .collect::<Vec<_>>(),
+    );
+    for &i in &free {
+        extended.free(&names[i])?;
+    }
+    extended.free(&names[lambda])?;
+    for s in 0..free.len() {
+        let name = extended.parameter_names()[n_inner + s].clone();
+        extended.free(&name)?;
+    }
+    Ok(extended)
+}
+
+/// Nodal values of the extended system from the original nodal values and a
+/// null-vector guess, normalised so that `∫φ·φ + |φ_p|² = 1`; returns the
+/// values and the normalised `φ_p`.
+pub fn extended_guess(mesh_nodes: &[f64], m: usize, values: &[f64], phi: &[f64], phi_p: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let nodes = mesh_nodes.len();
+    let sq = |i: usize| -> f64 { phi[i * m..(i + 1) * m].iter().map(|v| v * v).sum() };
+    let mut cumulative = vec![0.0; nodes];
+    for i in 1..nodes {
+        cumulative[i] = cumulative[i - 1] + 0.5 * (sq(i - 1) + sq(i)) * (mesh_nodes[i] - mesh_nodes[i - 1]);
+    }
+    let norm2 = cumulative[nodes - 1] + phi_p.iter().map(|v| v * v).sum::<f64>();
+    let scale = 1.0 / norm2.sqrt().max(f64::MIN_POSITIVE);
+    let mut out = Vec::with_capacity(nodes * (2 * m + 1));
+    for i in 0..nodes {
+        out.extend_from_slice(&values[i * m..(i + 1) * m]);
+        out.extend(phi[i * m..(i + 1) * m].iter().map(|v| v * scale));
+        out.push(cumulative[i] * scale * scale);
+    }
+    (out, phi_p.iter().map(|v| v * scale).collect())
+}
+
+/// Locate a fold of `problem` in parameter `lambda` by Newton on the extended
+/// system, from a nearby point `u` of the branch (nodal values, free
+/// parameters, then `lambda`, as in the continuation's unknown vector) and the
+/// tangent `tangent` there (same layout; its `lambda` component is ignored).
+///
+/// # Errors
+/// [`SolveError`] if the extended Newton fails.
+pub fn locate_fold<M: Model + Clone>(
+    problem: &BvpProblem<M>,
+    lambda: usize,
+    u: &[f64],
+    tangent: &[f64],
+    options: &NewtonOptions,
+) -> Result<LocatedFold, SolveError> {
+    let m = problem.model().states();
+    let nodes = problem.mesh.nodes();
+    let n_nodal = nodes.len() * m;
+    let k = problem.free_parameters().len();
+    let mut extended = extended_problem(problem, lambda)?;
+    let n_inner = problem.parameter_names().len();
+    let (values, phi_p) = extended_guess(nodes, m, &u[..n_nodal], &tangent[..n_nodal], &tangent[n_nodal..n_nodal + k]);
+    let names = extended.parameter_names().to_vec();
+    for (s, &i) in problem.free_parameters().iter().enumerate() {
+        extended.set(&names[i], u[n_nodal + s])?;
+        extended.set(&names[n_inner + s], phi_p[s])?;
+    }
+    extended.set(&names[lambda], u[n_nodal + k])?;
+    let solution = extended.solve(&Guess::Values(&values), options)?;
+    let mut inner_u: Vec<f64> = (0..nodes.len())
+        .flat_map(|i| solution.values[i * (2 * m + 1)..i * (2 * m + 1) + m].to_vec())
+        .collect();
+    let mut active = problem.free_parameters().to_vec();
+    active.push(lambda);
+    inner_u.extend(active.iter().map(|&i| solution.params[i]));
+    let mut inner = problem.solution_from(&inner_u, &active);
+    inner.newton_iterations = solution.newton_iterations;
+    inner.newton_residual = solution.newton_residual;
+    Ok(LocatedFold {
+        parameter: solution.params[lambda],
+        iterations: solution.newton_iterations,
+        residual: solution.newton_residual,
+        solution: inner,
+        extended: solution,
+    })
+}

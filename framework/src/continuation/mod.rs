@@ -1,0 +1,16 @@
+//! Continuation: pseudo-arclength ([`Palc`]) and natural-parameter
+//! ([`Natural`]) continuation, fold detection and location
+//! ([`fold`]), and two-parameter fold continuation ([`fold_curve`]).
+
+mod arclength;
+mod branch;
+pub mod fold;
+pub mod fold_curve;
+mod natural;
+mod options;
+mod palc;
+
+pub use branch::{Branch, BranchPoint, ContinuationError, Location, SpecialKind, SpecialPoint, StopReason};
+pub use natural::Natural;
+pub use options::{Bounds, ContinuationOptions, Direction, Folds, StepControl};
+pub use palc::Palc;

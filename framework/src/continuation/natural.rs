@@ -1,0 +1,97 @@
+//! Natural-parameter continuation: step the parameter, correct with Newton
+//! from the secant-extrapolated previous solution. It cannot pass a fold;
+//! use [`crate::continuation::Palc`] for that.
+
+use super::branch::{Branch, BranchPoint, ContinuationError, StopReason};
+use super::options::{ContinuationOptions, Direction};
+use crate::model::Model;
+use crate::observe::{Flow, Observer};
+use crate::problem::{BvpProblem, Guess, Solution};
+
+/// Natural-parameter continuation; `options.step.initial` is the parameter step.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Natural;
+
+impl Natural {
+    /// Step `parameter` from its value in `start`.
+    ///
+    /// # Errors
+    /// [`ContinuationError`] with the branch so far when the step underflows
+    /// (typically at a fold).
+    pub fn run<M: Model + Clone, O: Observer>(
+        &self,
+        problem: &BvpProblem<M>,
+        start: &Solution,
+        parameter: &str,
+        options: &ContinuationOptions,
+        observer: &mut O,
+    ) -> Result<Branch, ContinuationError> {
+        let names = problem.parameter_names();
+        let free_names = problem.free_parameters().iter().map(|&i| names[i].clone()).collect();
+        let mut branch = Branch::new(parameter.to_string(), free_names, problem.model().outputs());
+        let fail = |branch: Branch, reason: String, ds: f64| ContinuationError { branch, reason, ds };
+        if let Err(e) = options.validate() {
+            return Err(fail(branch, e.to_string(), 0.0));
+        }
+        let mut problem = problem.clone();
+        problem.set_values(&start.params);
+        let sign = if options.direction == Direction::Increasing { 1.0 } else { -1.0 };
+        let mut ds = options.step.initial;
+        let mut previous: Option<Solution> = None;
+        let mut current = start.clone();
+        let free_indices = problem.free_parameters().to_vec();
+        let point_of = |s: &Solution, ds: f64| -> Result<BranchPoint, String> {
+            let free = free_indices.iter().map(|&i| s.params[i]).collect();
+            Ok(BranchPoint {
+                parameter: s.parameter(parameter).ok_or("unknown parameter")?,
+                free,
+                outputs: s.outputs.clone(),
+                tangent_parameter: sign,
+                ds,
+                newton_iterations: s.newton_iterations,
+                stable: options.start_stable,
+            })
+        };
+        let point = point_of(&current, 0.0).map_err(|e| fail(branch.clone(), e, ds))?;
+        let mut flow = observer.on_point(&point, &current);
+        branch.points.push(point);
+        while flow == Flow::Continue && branch.points.len() <= options.max_steps {
+            let value = current.parameter(parameter).unwrap_or(f64::NAN) + sign * ds;
+            if problem.set(parameter, value).is_err() {
+                return Err(fail(branch, format!("cannot set {parameter} = {value}"), ds));
+            }
+            let guess: Vec<f64> = match &previous {
+                Some(p) if p.values.len() == current.values.len() => {
+                    current.values.iter().zip(&p.values).map(|(c, p)| 2.0 * c - p).collect()
+                }
+                _ => current.values.clone(),
+            };
+            match problem.solve(&Guess::Values(&guess), &options.newton) {
+                Ok(next) => {
+                    let point = point_of(&next, ds).map_err(|e| fail(branch.clone(), e, ds))?;
+                    flow = observer.on_point(&point, &next);
+                    let out_of_bounds = point.parameter < options.bounds.parameter_min
+                        || point.parameter > options.bounds.parameter_max;
+                    branch.points.push(point);
+                    previous = Some(std::mem::replace(&mut current, next));
+                    if out_of_bounds {
+                        branch.stop = Some(StopReason::ParameterBound);
+                        observer.on_finish(&branch);
+                        return Ok(branch);
+                    }
+                }
+                Err(e) => {
+                    ds *= 0.5;
+                    previous = None;
+                    if ds < options.step.min {
+                        observer.on_finish(&branch);
+                        return Err(fail(branch, format!("Newton failed (a fold is likely near): {e}"), ds));
+                    }
+                }
+            }
+        }
+        branch.stop = Some(if flow == Flow::Stop { StopReason::StoppedByObserver } else { StopReason::MaxSteps });
+        observer.on_finish(&branch);
+        Ok(branch)
+    }
+}

@@ -1,0 +1,185 @@
+//! Options of a continuation run. Each field documents meaning and range; the
+//! defaults are written only in the `Default` impls right below each struct.
+
+use crate::error::SetupError;
+use crate::newton::NewtonOptions;
+
+/// Step-size control of pseudo-arclength continuation.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct StepControl {
+    /// First arclength step (> 0), in the weighted norm of [`ContinuationOptions::theta`].
+    pub initial: f64,
+    /// Smallest step before the run fails (> 0).
+    pub min: f64,
+    /// Largest step (≥ `initial`).
+    pub max: f64,
+    /// Newton iterations per step aimed at (≥ 1): fewer grow the step, more shrink it.
+    pub target_iterations: usize,
+    /// Largest angle (radians, in (0, π/2)) between successive tangents; a
+    /// step that turns more is rejected and retried shorter.
+    pub max_angle: f64,
+    /// Largest change of any output in one step, relative to `max(1, |output|)`
+    /// (> 0); a larger jump is rejected as a probable branch switch.
+    pub max_output_change: f64,
+}
+
+impl Default for StepControl {
+    fn default() -> Self {
+        Self {
+            initial: 1e-2,
+            min: 1e-10,
+            max: 1.0,
+            target_iterations: 4,
+            max_angle: 0.35,
+            max_output_change: 0.5,
+        }
+    }
+}
+
+/// What to do with folds.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Folds {
+    /// Ignore them.
+    Ignore,
+    /// Report the bracketing steps.
+    Detect,
+    /// Locate them by Newton on the extended (Moore–Spence) system.
+    #[default]
+    Locate,
+}
+
+/// Which way the parameter moves first.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Direction {
+    /// The parameter increases at the start.
+    #[default]
+    Increasing,
+    /// The parameter decreases at the start.
+    Decreasing,
+}
+
+/// Bounds that end a run normally. Unbounded by default.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct Bounds {
+    /// Smallest parameter value.
+    pub parameter_min: f64,
+    /// Largest parameter value.
+    pub parameter_max: f64,
+    /// `(output, min, max)`: the run stops when an output leaves its range.
+    pub outputs: Vec<(String, f64, f64)>,
+}
+
+impl Default for Bounds {
+    fn default() -> Self {
+        Self {
+            parameter_min: f64::NEG_INFINITY,
+            parameter_max: f64::INFINITY,
+            outputs: Vec::new(),
+        }
+    }
+}
+
+/// Options of [`crate::continuation::Palc`] and [`crate::continuation::Natural`].
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct ContinuationOptions {
+    /// The corrector's Newton options.
+    pub newton: NewtonOptions,
+    /// Step-size control.
+    pub step: StepControl,
+    /// Bounds that end the run.
+    pub bounds: Bounds,
+    /// Maximum number of accepted steps (≥ 1).
+    pub max_steps: usize,
+    /// Fold handling.
+    pub folds: Folds,
+    /// Outputs whose extrema along the branch are located (e.g. a force
+    /// maximum, which is the fold of the problem with that output prescribed).
+    pub extrema: Vec<String>,
+    /// Initial direction of the parameter.
+    pub direction: Direction,
+    /// Weight in [0, 1) of the nodal values in the arclength norm; the
+    /// parameters share the rest (BifurcationKit's θ).
+    pub theta: f64,
+    /// Stability of the starting point if known; it flips at every fold.
+    pub start_stable: Option<bool>,
+}
+
+impl Default for ContinuationOptions {
+    fn default() -> Self {
+        Self {
+            newton: NewtonOptions {
+                max_iterations: 10,
+                ..NewtonOptions::default()
+            },
+            step: StepControl::default(),
+            bounds: Bounds::default(),
+            max_steps: 500,
+            folds: Folds::Locate,
+            extrema: Vec::new(),
+            direction: Direction::Increasing,
+            theta: 0.5,
+            start_stable: None,
+        }
+    }
+}
+
+fn range_error(field: &str, value: f64, range: &str) -> SetupError {
+    SetupError::OutOfRange {
+        name: field.to_string(),
+        value,
+        range: range.to_string(),
+    }
+}
+
+impl ContinuationOptions {
+    /// Check every field against its documented range.
+    ///
+    /// # Errors
+    /// A [`SetupError`] naming the field, its value and the range.
+    pub fn validate(&self) -> Result<(), SetupError> {
+        let s = &self.step;
+        let checks: [(&str, f64, bool, &str); 7] = [
+            ("step.initial", s.initial, s.initial > 0.0, "(0, inf)"),
+            ("step.min", s.min, s.min > 0.0 && s.min <= s.initial, "(0, step.initial]"),
+            ("step.max", s.max, s.max >= s.initial, "[step.initial, inf)"),
+            ("step.max_angle", s.max_angle, s.max_angle > 0.0 && s.max_angle < 1.5707963, "(0, pi/2)"),
+            ("step.max_output_change", s.max_output_change, s.max_output_change > 0.0, "(0, inf)"),
+            ("theta", self.theta, (0.0..1.0).contains(&self.theta), "[0, 1)"),
+            ("max_steps", self.max_steps as f64, self.max_steps >= 1, "[1, inf)"),
+        ];
+        for (field, value, ok, range) in checks {
+            if !ok || value.is_nan() {
+                return Err(range_error(field, value, range));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn documented_defaults_are_valid_and_pinned() {
+        let o = ContinuationOptions::default();
+        o.validate().unwrap();
+        assert_eq!(o.max_steps, 500);
+        assert_eq!(o.folds, Folds::Locate);
+        assert_eq!(o.bounds.parameter_max, f64::INFINITY);
+        assert_eq!(o.step.target_iterations, 4);
+    }
+
+    #[test]
+    fn invalid_field_is_named() {
+        let o = ContinuationOptions {
+            theta: 1.5,
+            ..Default::default()
+        };
+        let e = o.validate().unwrap_err().to_string();
+        assert!(e.contains("theta = 1.5"), "{e}");
+    }
+}

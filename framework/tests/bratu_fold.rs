@@ -1,0 +1,66 @@
+//! Bratu continuation from λ = 0 round the fold λ* = 3.513830719125162,
+//! located to 1e-9 relative (issue target), and on up the upper branch until
+//! u(½) > 10.
+
+use tabor_framework::continuation::Location;
+use tabor_framework::observe::OnPoint;
+use tabor_framework::prelude::*;
+use tabor_framework::testing::{Bratu, BRATU_FOLD};
+
+const FOLD_RTOL: f64 = 1e-9; // issue target
+
+fn located_fold(scheme: Scheme, intervals: usize) -> (f64, Branch, f64) {
+    let mesh = Mesh::uniform(0.0, 1.0, intervals).unwrap();
+    let mut problem = BvpProblem::new(Bratu, scheme, mesh).unwrap();
+    problem.set("lambda", 0.0).unwrap();
+    let start = problem
+        .solve(&Guess::Function(&|_| vec![0.0, 0.0]), &NewtonOptions::default())
+        .unwrap();
+    let options = ContinuationOptions {
+        step: tabor_framework::continuation::StepControl { initial: 0.1, max: 2.0, ..Default::default() },
+        start_stable: Some(true),
+        ..Default::default()
+    };
+    let mut u_mid_max = 0.0_f64;
+    let mut observer = OnPoint(|_: &BranchPoint, s: &Solution| {
+        let mid = s.mesh.locate(0.5);
+        u_mid_max = u_mid_max.max(s.values[mid * s.states]);
+        if u_mid_max > 10.0 { Flow::Stop } else { Flow::Continue }
+    });
+    let branch = Palc.run(&problem, &start, "lambda", &options, &mut observer).unwrap();
+    let folds: Vec<_> = branch.specials_of(&SpecialKind::Fold).collect();
+    assert_eq!(folds.len(), 1, "exactly one fold on the Bratu branch");
+    assert!(matches!(folds[0].location, Location::Converged { .. }), "{:?}", folds[0].location);
+    let fold = folds[0].parameter;
+    (fold, branch, u_mid_max)
+}
+
+#[test]
+fn collocation_fold_and_upper_branch() {
+    let (fold, branch, u_mid) = located_fold(Scheme::Collocation, 400);
+    let rel = (fold - BRATU_FOLD).abs() / BRATU_FOLD;
+    eprintln!("collocation fold {fold:.15} rel {rel:.2e}, {} steps", branch.points.len());
+    assert!(rel < FOLD_RTOL, "fold {fold} rel {rel:e}");
+    assert_eq!(branch.stop, Some(StopReason::StoppedByObserver));
+    assert!(u_mid > 10.0);
+    // Stability flips at the fold: lower branch stable, upper unstable.
+    assert_eq!(branch.points.first().unwrap().stable, Some(true));
+    assert_eq!(branch.points.last().unwrap().stable, Some(false));
+    // The upper branch comes back down in lambda.
+    assert!(branch.points.last().unwrap().parameter < 1.0);
+}
+
+#[test]
+fn finite_difference_fold_with_richardson_estimate() {
+    // Box scheme: λ*(h) = λ* + C h² + O(h⁴). Two meshes give the error
+    // estimate (λ_h − λ_{h/2})/3 and the extrapolated value.
+    let (f1, _, _) = located_fold(Scheme::FiniteDifference, 1000);
+    let (f2, _, _) = located_fold(Scheme::FiniteDifference, 2000);
+    let estimate = (f2 - f1) / 3.0;
+    let extrapolated = f2 + estimate;
+    let rel = (extrapolated - BRATU_FOLD).abs() / BRATU_FOLD;
+    eprintln!("FD folds {f1:.12} {f2:.12}, estimate {estimate:.2e}, extrapolated rel {rel:.2e}");
+    // The estimate must describe the actual error of the finer mesh.
+    assert!(((f2 - BRATU_FOLD) / estimate + 1.0).abs() < 0.05);
+    assert!(rel < FOLD_RTOL, "extrapolated fold {extrapolated} rel {rel:e}");
+}
