@@ -24,7 +24,10 @@ fn main() {
     let mesh = Mesh::uniform(0.0, 1.0, intervals).expect("intervals must be positive");
     let mut problem = BvpProblem::new(Bratu, Scheme::Collocation, mesh).expect("valid problem");
     problem.set("lambda", 0.0).expect("lambda exists");
-    let start = match problem.solve(&Guess::Function(&|_| vec![0.0, 0.0]), &NewtonOptions::default()) {
+    let start = match problem.solve(
+        &Guess::Function(&|_| vec![0.0, 0.0]),
+        &NewtonOptions::default(),
+    ) {
         Ok(s) => s,
         Err(e) => {
             eprintln!("error: {e}");
@@ -32,12 +35,20 @@ fn main() {
         }
     };
     let options = ContinuationOptions {
-        step: StepControl { initial: 0.1, max: 2.0, ..Default::default() },
+        step: StepControl {
+            initial: 0.1,
+            max: 2.0,
+            ..Default::default()
+        },
         ..Default::default()
     };
     let mut observer = OnPoint(|_: &BranchPoint, s: &Solution| {
         let mid = s.mesh.locate(0.5);
-        if s.values[mid * s.states] > 10.0 { Flow::Stop } else { Flow::Continue }
+        if s.values[mid * s.states] > 10.0 {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        }
     });
     let branch = match Palc.run(&problem, &start, "lambda", &options, &mut observer) {
         Ok(b) => b,
@@ -47,7 +58,10 @@ fn main() {
         }
     };
     let seconds = started.elapsed().as_secs_f64();
-    let fold = branch.specials_of(&SpecialKind::Fold).next().map(|f| f.parameter);
+    let fold = branch
+        .specials_of(&SpecialKind::Fold)
+        .next()
+        .map(|f| f.parameter);
     if json {
         println!(
             "{}",
@@ -61,7 +75,10 @@ fn main() {
         );
     } else {
         match fold {
-            Some(f) => println!("fold at lambda = {f:.15} (exact {BRATU_FOLD}), {} steps in {seconds:.3} s", branch.points.len()),
+            Some(f) => println!(
+                "fold at lambda = {f:.15} (exact {BRATU_FOLD}), {} steps in {seconds:.3} s",
+                branch.points.len()
+            ),
             None => println!("no fold found in {} steps", branch.points.len()),
         }
     }

@@ -29,7 +29,9 @@ pub enum MeshError {
         x: f64,
     },
     /// Grading parameters out of range.
-    #[error("graded mesh: ratio = {ratio} must be in (0, 1] and focus = {focus} inside the domain")]
+    #[error(
+        "graded mesh: ratio = {ratio} must be in (0, 1] and focus = {focus} inside the domain"
+    )]
     Grading {
         /// The focus point.
         focus: f64,

@@ -104,7 +104,11 @@ impl Jacobian {
         for i in 0..self.intervals {
             for r in 0..m {
                 for c in 0..w {
-                    visit(i * m + r, self.interval_column(i, c), self.blocks[(i * m + r) * w + c]);
+                    visit(
+                        i * m + r,
+                        self.interval_column(i, c),
+                        self.blocks[(i * m + r) * w + c],
+                    );
                 }
             }
         }
@@ -188,18 +192,44 @@ impl<M: Model> Assembly<'_, M> {
         };
         for i in 0..n {
             for lo in (0..w).step_by(N) {
-                seed_locals(lo, &u[i * m..(i + 1) * m], &u[(i + 1) * m..(i + 2) * m], &mut ya, &mut yb, &mut p);
+                seed_locals(
+                    lo,
+                    &u[i * m..(i + 1) * m],
+                    &u[(i + 1) * m..(i + 2) * m],
+                    &mut ya,
+                    &mut yb,
+                    &mut p,
+                );
                 self.scheme.interval_residual(
-                    self.model, x[i], x[i + 1], &ya, &yb, &p, &mut scratch, &mut out[..m],
+                    self.model,
+                    x[i],
+                    x[i + 1],
+                    &ya,
+                    &yb,
+                    &p,
+                    &mut scratch,
+                    &mut out[..m],
                 );
                 for r in 0..m {
-                    extract(&out[r], lo, w, &mut jac.blocks[(i * m + r) * w..(i * m + r + 1) * w]);
+                    extract(
+                        &out[r],
+                        lo,
+                        w,
+                        &mut jac.blocks[(i * m + r) * w..(i * m + r + 1) * w],
+                    );
                 }
             }
         }
         let nb = jac.boundary_rows;
         for lo in (0..w).step_by(N) {
-            seed_locals(lo, &u[..m], &u[n * m..(n + 1) * m], &mut ya, &mut yb, &mut p);
+            seed_locals(
+                lo,
+                &u[..m],
+                &u[n * m..(n + 1) * m],
+                &mut ya,
+                &mut yb,
+                &mut p,
+            );
             self.model.boundary(&ya, &yb, &p, &mut out[..nb]);
             for r in 0..nb {
                 extract(&out[r], lo, w, &mut jac.boundary[r * w..(r + 1) * w]);
@@ -227,7 +257,12 @@ impl<M: Model> Assembly<'_, M> {
             );
         }
         let nb = self.model.boundary_conditions();
-        self.model.boundary(&u[..m], &u[n * m..(n + 1) * m], &p, &mut r[n * m..n * m + nb]);
+        self.model.boundary(
+            &u[..m],
+            &u[n * m..(n + 1) * m],
+            &p,
+            &mut r[n * m..n * m + nb],
+        );
     }
 
     /// All parameter values, with the active ones taken from the tail of `u`.

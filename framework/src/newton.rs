@@ -81,7 +81,13 @@ fn residual_test(r: &[f64], jac: &Jacobian, u: &[f64], options: &NewtonOptions) 
         .zip(&magnitudes)
         .map(|(ri, mi)| ri.abs() / (mi + f64::MIN_POSITIVE))
         .enumerate()
-        .fold((0.0, 0), |(best, at), (i, v)| if v > best || v.is_nan() { (v, i) } else { (best, at) })
+        .fold((0.0, 0), |(best, at), (i, v)| {
+            if v > best || v.is_nan() {
+                (v, i)
+            } else {
+                (best, at)
+            }
+        })
 }
 
 /// Solve `R(u) = 0` from `u0`.
@@ -155,10 +161,17 @@ pub fn solve<S: NonlinearSystem>(
             if damping < options.min_damping {
                 return fail(report, u, NewtonFailure::DampingUnderflow);
             }
-            trial.iter_mut().zip(&u).zip(&step).for_each(|((t, x), d)| *t = x + damping * d);
+            trial
+                .iter_mut()
+                .zip(&u)
+                .zip(&step)
+                .for_each(|((t, x), d)| *t = x + damping * d);
             system.residual(&trial, &mut r_trial);
             if r_trial.iter().all(|v| v.is_finite()) {
-                simplified.iter_mut().zip(&r_trial).for_each(|(s, v)| *s = -v);
+                simplified
+                    .iter_mut()
+                    .zip(&r_trial)
+                    .for_each(|(s, v)| *s = -v);
                 if solver.solve(&mut simplified).is_ok() {
                     let simplified_norm = scaled_norm(&simplified, &trial, options);
                     if simplified_norm <= (1.0 - damping / 4.0) * step_norm || step_norm <= 1.0 {

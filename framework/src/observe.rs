@@ -30,6 +30,18 @@ pub trait Observer {
 
 impl Observer for () {}
 
+impl<O: Observer + ?Sized> Observer for &mut O {
+    fn on_point(&mut self, point: &BranchPoint, solution: &Solution) -> Flow {
+        (**self).on_point(point, solution)
+    }
+    fn on_special(&mut self, special: &SpecialPoint) {
+        (**self).on_special(special);
+    }
+    fn on_finish(&mut self, branch: &Branch) {
+        (**self).on_finish(branch);
+    }
+}
+
 impl<A: Observer, B: Observer> Observer for (A, B) {
     fn on_point(&mut self, point: &BranchPoint, solution: &Solution) -> Flow {
         let a = self.0.on_point(point, solution);

@@ -43,7 +43,13 @@ impl<M: Model> BvpProblem<M> {
         let (mesh_a, mesh_b) = mesh.domain();
         let tol = 1e-12 * (b - a).abs().max(1.0);
         if (mesh_a - a).abs() > tol || (mesh_b - b).abs() > tol {
-            return Err(MeshError::Domain { mesh_a, mesh_b, a, b }.into());
+            return Err(MeshError::Domain {
+                mesh_a,
+                mesh_b,
+                a,
+                b,
+            }
+            .into());
         }
         let model = Augmented::new(model);
         let params = model.parameters();
@@ -150,13 +156,14 @@ impl<M: Model> BvpProblem<M> {
     /// [`SetupError::UnknownOutput`].
     pub fn prescribe(&mut self, output: &str, value: f64) -> Result<(), SetupError> {
         let outputs = self.model.outputs();
-        let which = outputs
-            .iter()
-            .position(|o| o == output)
-            .ok_or_else(|| SetupError::UnknownOutput {
-                name: output.to_string(),
-                known: outputs.join(", "),
-            })?;
+        let which =
+            outputs
+                .iter()
+                .position(|o| o == output)
+                .ok_or_else(|| SetupError::UnknownOutput {
+                    name: output.to_string(),
+                    known: outputs.join(", "),
+                })?;
         if let Ok(i) = self.index(output) {
             self.values[i] = value;
             return Ok(());
@@ -303,7 +310,12 @@ impl<M: Model> BvpProblem<M> {
 
     /// Per-interval residual error estimate of a solution on its own mesh.
     pub fn residual_estimate(&self, solution: &Solution) -> Vec<f64> {
-        residual_estimate(&self.model, &solution.mesh, &solution.values, &solution.params)
+        residual_estimate(
+            &self.model,
+            &solution.mesh,
+            &solution.values,
+            &solution.params,
+        )
     }
 
     /// Solve, then refine the mesh where the residual estimate exceeds
@@ -327,7 +339,15 @@ impl<M: Model> BvpProblem<M> {
             let worst = estimate.iter().cloned().fold(0.0, f64::max);
             let pieces: Vec<usize> = estimate
                 .iter()
-                .map(|&e| if e > 100.0 * tolerance { 3 } else if e > tolerance { 2 } else { 1 })
+                .map(|&e| {
+                    if e > 100.0 * tolerance {
+                        3
+                    } else if e > tolerance {
+                        2
+                    } else {
+                        1
+                    }
+                })
                 .collect();
             let added: usize = pieces.iter().map(|p| p - 1).sum();
             if added == 0 || self.mesh.nodes().len() + added > max_nodes {
@@ -354,7 +374,8 @@ impl<M: Model> Discretised<'_, M> {
 
     /// Number of unknowns (nodal values and active parameters).
     pub fn columns(&self) -> usize {
-        (self.problem.mesh.intervals() + 1) * self.problem.model.states() + self.assembly.active.len()
+        (self.problem.mesh.intervals() + 1) * self.problem.model.states()
+            + self.assembly.active.len()
     }
 }
 
@@ -446,7 +467,12 @@ pub struct Solution {
 impl Solution {
     /// State `j` at every node.
     pub fn state(&self, j: usize) -> Vec<f64> {
-        self.values.iter().skip(j).step_by(self.states).copied().collect()
+        self.values
+            .iter()
+            .skip(j)
+            .step_by(self.states)
+            .copied()
+            .collect()
     }
 
     /// All states at `x`, linearly interpolated (a starting guess on another mesh).
@@ -462,11 +488,17 @@ impl Solution {
 
     /// A parameter by name.
     pub fn parameter(&self, name: &str) -> Option<f64> {
-        self.parameter_names.iter().position(|n| n == name).map(|i| self.params[i])
+        self.parameter_names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| self.params[i])
     }
 
     /// An output by name.
     pub fn output(&self, name: &str) -> Option<f64> {
-        self.output_names.iter().position(|n| n == name).map(|i| self.outputs[i])
+        self.output_names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| self.outputs[i])
     }
 }

@@ -14,10 +14,17 @@ fn located_fold(scheme: Scheme, intervals: usize) -> (f64, Branch, f64) {
     let mut problem = BvpProblem::new(Bratu, scheme, mesh).unwrap();
     problem.set("lambda", 0.0).unwrap();
     let start = problem
-        .solve(&Guess::Function(&|_| vec![0.0, 0.0]), &NewtonOptions::default())
+        .solve(
+            &Guess::Function(&|_| vec![0.0, 0.0]),
+            &NewtonOptions::default(),
+        )
         .unwrap();
     let options = ContinuationOptions {
-        step: tabor_framework::continuation::StepControl { initial: 0.1, max: 2.0, ..Default::default() },
+        step: tabor_framework::continuation::StepControl {
+            initial: 0.1,
+            max: 2.0,
+            ..Default::default()
+        },
         start_stable: Some(true),
         ..Default::default()
     };
@@ -25,12 +32,22 @@ fn located_fold(scheme: Scheme, intervals: usize) -> (f64, Branch, f64) {
     let mut observer = OnPoint(|_: &BranchPoint, s: &Solution| {
         let mid = s.mesh.locate(0.5);
         u_mid_max = u_mid_max.max(s.values[mid * s.states]);
-        if u_mid_max > 10.0 { Flow::Stop } else { Flow::Continue }
+        if u_mid_max > 10.0 {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        }
     });
-    let branch = Palc.run(&problem, &start, "lambda", &options, &mut observer).unwrap();
+    let branch = Palc
+        .run(&problem, &start, "lambda", &options, &mut observer)
+        .unwrap();
     let folds: Vec<_> = branch.specials_of(&SpecialKind::Fold).collect();
     assert_eq!(folds.len(), 1, "exactly one fold on the Bratu branch");
-    assert!(matches!(folds[0].location, Location::Converged { .. }), "{:?}", folds[0].location);
+    assert!(
+        matches!(folds[0].location, Location::Converged { .. }),
+        "{:?}",
+        folds[0].location
+    );
     let fold = folds[0].parameter;
     (fold, branch, u_mid_max)
 }
@@ -39,7 +56,10 @@ fn located_fold(scheme: Scheme, intervals: usize) -> (f64, Branch, f64) {
 fn collocation_fold_and_upper_branch() {
     let (fold, branch, u_mid) = located_fold(Scheme::Collocation, 400);
     let rel = (fold - BRATU_FOLD).abs() / BRATU_FOLD;
-    eprintln!("collocation fold {fold:.15} rel {rel:.2e}, {} steps", branch.points.len());
+    eprintln!(
+        "collocation fold {fold:.15} rel {rel:.2e}, {} steps",
+        branch.points.len()
+    );
     assert!(rel < FOLD_RTOL, "fold {fold} rel {rel:e}");
     assert_eq!(branch.stop, Some(StopReason::StoppedByObserver));
     assert!(u_mid > 10.0);
@@ -62,5 +82,8 @@ fn finite_difference_fold_with_richardson_estimate() {
     eprintln!("FD folds {f1:.12} {f2:.12}, estimate {estimate:.2e}, extrapolated rel {rel:.2e}");
     // The estimate must describe the actual error of the finer mesh.
     assert!(((f2 - BRATU_FOLD) / estimate + 1.0).abs() < 0.05);
-    assert!(rel < FOLD_RTOL, "extrapolated fold {extrapolated} rel {rel:e}");
+    assert!(
+        rel < FOLD_RTOL,
+        "extrapolated fold {extrapolated} rel {rel:e}"
+    );
 }

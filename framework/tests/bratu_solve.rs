@@ -10,7 +10,10 @@ fn max_error(scheme: Scheme, intervals: usize, lambda: f64) -> f64 {
     let mut problem = BvpProblem::new(Bratu, scheme, mesh).unwrap();
     problem.set("lambda", lambda).unwrap();
     let solution = problem
-        .solve(&Guess::Function(&|_| vec![0.0, 0.0]), &NewtonOptions::default())
+        .solve(
+            &Guess::Function(&|_| vec![0.0, 0.0]),
+            &NewtonOptions::default(),
+        )
         .unwrap();
     solution
         .mesh

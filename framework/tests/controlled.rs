@@ -52,18 +52,34 @@ fn output_maximum_under_displacement_control_is_the_force_controlled_fold() {
     let mut problem = BvpProblem::new(SlopeDriven, Scheme::Collocation, mesh).unwrap();
     problem.free("lambda").unwrap();
     let start = problem
-        .solve(&Guess::Function(&|_| vec![0.0, 0.0]), &NewtonOptions::default())
+        .solve(
+            &Guess::Function(&|_| vec![0.0, 0.0]),
+            &NewtonOptions::default(),
+        )
         .unwrap();
     let options = ContinuationOptions {
-        step: StepControl { initial: 0.2, max: 1.0, ..Default::default() },
+        step: StepControl {
+            initial: 0.2,
+            max: 1.0,
+            ..Default::default()
+        },
         extrema: vec!["force".into()],
-        bounds: tabor_framework::continuation::Bounds { parameter_max: 12.0, ..Default::default() },
+        bounds: tabor_framework::continuation::Bounds {
+            parameter_max: 12.0,
+            ..Default::default()
+        },
         ..Default::default()
     };
     let branch = Palc.run(&problem, &start, "s", &options, &mut ()).unwrap();
-    assert_eq!(branch.specials_of(&SpecialKind::Fold).count(), 0, "no fold in s");
+    assert_eq!(
+        branch.specials_of(&SpecialKind::Fold).count(),
+        0,
+        "no fold in s"
+    );
     let extrema: Vec<_> = branch
-        .specials_of(&SpecialKind::OutputExtremum { output: "force".into() })
+        .specials_of(&SpecialKind::OutputExtremum {
+            output: "force".into(),
+        })
         .collect();
     assert_eq!(extrema.len(), 1);
     assert!(matches!(extrema[0].location, Location::Converged { .. }));
@@ -79,15 +95,31 @@ fn output_maximum_under_displacement_control_is_the_force_controlled_fold() {
     forced.fix("lambda").unwrap();
     forced.free("lambda").unwrap();
     let start = forced
-        .solve(&Guess::Function(&|_| vec![0.0, 0.0]), &NewtonOptions::default())
+        .solve(
+            &Guess::Function(&|_| vec![0.0, 0.0]),
+            &NewtonOptions::default(),
+        )
         .unwrap();
     let options = ContinuationOptions {
-        step: StepControl { initial: 0.2, max: 1.0, ..Default::default() },
+        step: StepControl {
+            initial: 0.2,
+            max: 1.0,
+            ..Default::default()
+        },
         folds: Folds::Locate,
         max_steps: 60,
         ..Default::default()
     };
-    let branch = Palc.run(&forced, &start, "force", &options, &mut ()).unwrap();
-    let fold = branch.specials_of(&SpecialKind::Fold).next().expect("force-controlled fold");
-    assert!((fold.parameter - BRATU_FOLD).abs() / BRATU_FOLD < FOLD_RTOL, "{}", fold.parameter);
+    let branch = Palc
+        .run(&forced, &start, "force", &options, &mut ())
+        .unwrap();
+    let fold = branch
+        .specials_of(&SpecialKind::Fold)
+        .next()
+        .expect("force-controlled fold");
+    assert!(
+        (fold.parameter - BRATU_FOLD).abs() / BRATU_FOLD < FOLD_RTOL,
+        "{}",
+        fold.parameter
+    );
 }

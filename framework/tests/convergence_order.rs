@@ -54,9 +54,15 @@ fn linear_pair_orders() {
     let exact = |x: f64| LinearPair::exact(x).to_vec();
     for graded in [false, true] {
         let fd = order(&LinearPair, Scheme::FiniteDifference, graded, exact);
-        assert!(fd > FD_ORDER.0 && fd < FD_ORDER.1, "FD order {fd} (graded {graded})");
+        assert!(
+            fd > FD_ORDER.0 && fd < FD_ORDER.1,
+            "FD order {fd} (graded {graded})"
+        );
         let col = order(&LinearPair, Scheme::Collocation, graded, exact);
-        assert!(col > COLLOCATION_MIN_ORDER, "collocation order {col} (graded {graded})");
+        assert!(
+            col > COLLOCATION_MIN_ORDER,
+            "collocation order {col} (graded {graded})"
+        );
     }
 }
 
@@ -65,8 +71,14 @@ fn singular_nonlinear_orders() {
     let exact = |x: f64| PolarNonlinear::exact(x).to_vec();
     for graded in [false, true] {
         let fd = order(&PolarNonlinear, Scheme::FiniteDifference, graded, exact);
-        assert!(fd > FD_ORDER.0 && fd < FD_ORDER.1, "FD order {fd} (graded {graded})");
+        assert!(
+            fd > FD_ORDER.0 && fd < FD_ORDER.1,
+            "FD order {fd} (graded {graded})"
+        );
         let col = order(&PolarNonlinear, Scheme::Collocation, graded, exact);
-        assert!(col > COLLOCATION_MIN_ORDER, "collocation order {col} (graded {graded})");
+        assert!(
+            col > COLLOCATION_MIN_ORDER,
+            "collocation order {col} (graded {graded})"
+        );
     }
 }

@@ -11,7 +11,9 @@ const JAC_RTOL: f64 = 1e-6; // issue target
 
 /// Deterministic pseudo-random numbers in [-1, 1] (xorshift).
 fn random(n: usize, seed: u64) -> Vec<f64> {
-    let mut s = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    let mut s = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
     (0..n)
         .map(|_| {
             s ^= s << 13;

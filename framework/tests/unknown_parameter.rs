@@ -24,7 +24,20 @@ fn wrong_number_of_free_parameters_is_a_typed_error() {
     let mesh = Mesh::uniform(0.0, 1.0, 10).unwrap();
     let problem = BvpProblem::new(Eigenvalue, Scheme::Collocation, mesh).unwrap();
     let err = problem
-        .solve(&Guess::Function(&|_| vec![0.0, 1.0]), &NewtonOptions::default())
+        .solve(
+            &Guess::Function(&|_| vec![0.0, 1.0]),
+            &NewtonOptions::default(),
+        )
         .unwrap_err();
-    assert!(matches!(err, SolveError::Setup(SetupError::Count { needed: 1, free: 0, .. })), "{err}");
+    assert!(
+        matches!(
+            err,
+            SolveError::Setup(SetupError::Count {
+                needed: 1,
+                free: 0,
+                ..
+            })
+        ),
+        "{err}"
+    );
 }

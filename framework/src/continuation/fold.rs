@@ -47,7 +47,10 @@ impl<M: Model> FoldModel<M> {
     fn lift<D: Scalar>(&self, y: &[D], phi: &[D], p: &[D]) -> (Vec<Dual<D>>, Vec<Dual<D>>) {
         let n_inner = self.inner_parameters.len();
         let yd = y.iter().zip(phi).map(|(&v, &d)| Dual::new(v, d)).collect();
-        let mut pd: Vec<Dual<D>> = p[..n_inner].iter().map(|&v| Dual::new(v, D::from(0.0))).collect();
+        let mut pd: Vec<Dual<D>> = p[..n_inner]
+            .iter()
+            .map(|&v| Dual::new(v, D::from(0.0)))
+            .collect();
         for (s, &i) in self.perturbed.iter().enumerate() {
             pd[i].eps = p[n_inner + s];
         }
@@ -102,7 +105,9 @@ impl<M: Model> Model for FoldModel<M> {
             r[nb + j] = out[j].eps;
         }
         let n_inner = self.inner_parameters.len();
-        let phi_p: D = p[n_inner..].iter().fold(D::from(0.0), |acc, &v| acc + v * v);
+        let phi_p: D = p[n_inner..]
+            .iter()
+            .fold(D::from(0.0), |acc, &v| acc + v * v);
         r[2 * nb] = ya[2 * m];
         r[2 * nb + 1] = yb[2 * m] + phi_p - 1.0;
     }
@@ -167,12 +172,19 @@ pub fn extended_problem<M: Model + Clone>(
 /// Nodal values of the extended system from the original nodal values and a
 /// null-vector guess, normalised so that `∫φ·φ + |φ_p|² = 1`; returns the
 /// values and the normalised `φ_p`.
-pub fn extended_guess(mesh_nodes: &[f64], m: usize, values: &[f64], phi: &[f64], phi_p: &[f64]) -> (Vec<f64>, Vec<f64>) {
+pub fn extended_guess(
+    mesh_nodes: &[f64],
+    m: usize,
+    values: &[f64],
+    phi: &[f64],
+    phi_p: &[f64],
+) -> (Vec<f64>, Vec<f64>) {
     let nodes = mesh_nodes.len();
     let sq = |i: usize| -> f64 { phi[i * m..(i + 1) * m].iter().map(|v| v * v).sum() };
     let mut cumulative = vec![0.0; nodes];
     for i in 1..nodes {
-        cumulative[i] = cumulative[i - 1] + 0.5 * (sq(i - 1) + sq(i)) * (mesh_nodes[i] - mesh_nodes[i - 1]);
+        cumulative[i] =
+            cumulative[i - 1] + 0.5 * (sq(i - 1) + sq(i)) * (mesh_nodes[i] - mesh_nodes[i - 1]);
     }
     let norm2 = cumulative[nodes - 1] + phi_p.iter().map(|v| v * v).sum::<f64>();
     let scale = 1.0 / norm2.sqrt().max(f64::MIN_POSITIVE);
@@ -205,7 +217,13 @@ pub fn locate_fold<M: Model + Clone>(
     let k = problem.free_parameters().len();
     let mut extended = extended_problem(problem, lambda)?;
     let n_inner = problem.parameter_names().len();
-    let (values, phi_p) = extended_guess(nodes, m, &u[..n_nodal], &tangent[..n_nodal], &tangent[n_nodal..n_nodal + k]);
+    let (values, phi_p) = extended_guess(
+        nodes,
+        m,
+        &u[..n_nodal],
+        &tangent[..n_nodal],
+        &tangent[n_nodal..n_nodal + k],
+    );
     let names = extended.parameter_names().to_vec();
     for (s, &i) in problem.free_parameters().iter().enumerate() {
         extended.set(&names[i], u[n_nodal + s])?;
@@ -213,7 +231,35 @@ pub fn locate_fold<M: Model + Clone>(
     }
     extended.set(&names[lambda], u[n_nodal + k])?;
     let solution = extended.solve(&Guess::Values(&values), options)?;
-    let mut inner_u: Vec<f64> = (0..nodes.len())
+    Ok(from_extended(problem, lambda, solution))
+}
+
+/// Re-solve a located fold on the mesh of `problem` (e.g. a refined mesh),
+/// starting from the extended solution of `located` interpolated onto it:
+/// the second mesh of a two-mesh error estimate.
+///
+/// # Errors
+/// [`SolveError`] if the extended Newton fails.
+pub fn relocate<M: Model + Clone>(
+    problem: &BvpProblem<M>,
+    lambda: usize,
+    located: &LocatedFold,
+    options: &NewtonOptions,
+) -> Result<LocatedFold, SolveError> {
+    let mut extended = extended_problem(problem, lambda)?;
+    extended.set_values(&located.extended.params);
+    let solution = extended.solve(&Guess::Solution(&located.extended), options)?;
+    Ok(from_extended(problem, lambda, solution))
+}
+
+fn from_extended<M: Model + Clone>(
+    problem: &BvpProblem<M>,
+    lambda: usize,
+    solution: Solution,
+) -> LocatedFold {
+    let m = problem.model().states();
+    let nodes = problem.mesh.nodes().len();
+    let mut inner_u: Vec<f64> = (0..nodes)
         .flat_map(|i| solution.values[i * (2 * m + 1)..i * (2 * m + 1) + m].to_vec())
         .collect();
     let mut active = problem.free_parameters().to_vec();
@@ -222,11 +268,11 @@ pub fn locate_fold<M: Model + Clone>(
     let mut inner = problem.solution_from(&inner_u, &active);
     inner.newton_iterations = solution.newton_iterations;
     inner.newton_residual = solution.newton_residual;
-    Ok(LocatedFold {
+    LocatedFold {
         parameter: solution.params[lambda],
         iterations: solution.newton_iterations,
         residual: solution.newton_residual,
         solution: inner,
         extended: solution,
-    })
+    }
 }

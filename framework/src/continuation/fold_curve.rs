@@ -30,7 +30,9 @@ pub fn run<M: Model + Clone, O: Observer>(
         reason,
         ds: 0.0,
     };
-    let lambda = problem.index(fold_parameter).map_err(|e| setup(e.to_string()))?;
+    let lambda = problem
+        .index(fold_parameter)
+        .map_err(|e| setup(e.to_string()))?;
     let mut extended = extended_problem(problem, lambda).map_err(|e| setup(e.to_string()))?;
     extended.set_values(&fold.extended.params);
     let mut branch = Palc.run(&extended, &fold.extended, second, options, observer)?;

@@ -10,7 +10,9 @@ mod natural;
 mod options;
 mod palc;
 
-pub use branch::{Branch, BranchPoint, ContinuationError, Location, SpecialKind, SpecialPoint, StopReason};
+pub use branch::{
+    Branch, BranchPoint, ContinuationError, Location, SpecialKind, SpecialPoint, StopReason,
+};
 pub use natural::Natural;
 pub use options::{Bounds, ContinuationOptions, Direction, Folds, StepControl};
 pub use palc::Palc;

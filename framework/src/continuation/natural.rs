@@ -27,15 +27,24 @@ impl Natural {
         observer: &mut O,
     ) -> Result<Branch, ContinuationError> {
         let names = problem.parameter_names();
-        let free_names = problem.free_parameters().iter().map(|&i| names[i].clone()).collect();
+        let free_names = problem
+            .free_parameters()
+            .iter()
+            .map(|&i| names[i].clone())
+            .collect();
         let mut branch = Branch::new(parameter.to_string(), free_names, problem.model().outputs());
-        let fail = |branch: Branch, reason: String, ds: f64| ContinuationError { branch, reason, ds };
+        let fail =
+            |branch: Branch, reason: String, ds: f64| ContinuationError { branch, reason, ds };
         if let Err(e) = options.validate() {
             return Err(fail(branch, e.to_string(), 0.0));
         }
         let mut problem = problem.clone();
         problem.set_values(&start.params);
-        let sign = if options.direction == Direction::Increasing { 1.0 } else { -1.0 };
+        let sign = if options.direction == Direction::Increasing {
+            1.0
+        } else {
+            -1.0
+        };
         let mut ds = options.step.initial;
         let mut previous: Option<Solution> = None;
         let mut current = start.clone();
@@ -58,12 +67,19 @@ impl Natural {
         while flow == Flow::Continue && branch.points.len() <= options.max_steps {
             let value = current.parameter(parameter).unwrap_or(f64::NAN) + sign * ds;
             if problem.set(parameter, value).is_err() {
-                return Err(fail(branch, format!("cannot set {parameter} = {value}"), ds));
+                return Err(fail(
+                    branch,
+                    format!("cannot set {parameter} = {value}"),
+                    ds,
+                ));
             }
             let guess: Vec<f64> = match &previous {
-                Some(p) if p.values.len() == current.values.len() => {
-                    current.values.iter().zip(&p.values).map(|(c, p)| 2.0 * c - p).collect()
-                }
+                Some(p) if p.values.len() == current.values.len() => current
+                    .values
+                    .iter()
+                    .zip(&p.values)
+                    .map(|(c, p)| 2.0 * c - p)
+                    .collect(),
                 _ => current.values.clone(),
             };
             match problem.solve(&Guess::Values(&guess), &options.newton) {
@@ -85,12 +101,20 @@ impl Natural {
                     previous = None;
                     if ds < options.step.min {
                         observer.on_finish(&branch);
-                        return Err(fail(branch, format!("Newton failed (a fold is likely near): {e}"), ds));
+                        return Err(fail(
+                            branch,
+                            format!("Newton failed (a fold is likely near): {e}"),
+                            ds,
+                        ));
                     }
                 }
             }
         }
-        branch.stop = Some(if flow == Flow::Stop { StopReason::StoppedByObserver } else { StopReason::MaxSteps });
+        branch.stop = Some(if flow == Flow::Stop {
+            StopReason::StoppedByObserver
+        } else {
+            StopReason::MaxSteps
+        });
         observer.on_finish(&branch);
         Ok(branch)
     }

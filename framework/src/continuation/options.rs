@@ -143,12 +143,37 @@ impl ContinuationOptions {
         let s = &self.step;
         let checks: [(&str, f64, bool, &str); 7] = [
             ("step.initial", s.initial, s.initial > 0.0, "(0, inf)"),
-            ("step.min", s.min, s.min > 0.0 && s.min <= s.initial, "(0, step.initial]"),
+            (
+                "step.min",
+                s.min,
+                s.min > 0.0 && s.min <= s.initial,
+                "(0, step.initial]",
+            ),
             ("step.max", s.max, s.max >= s.initial, "[step.initial, inf)"),
-            ("step.max_angle", s.max_angle, s.max_angle > 0.0 && s.max_angle < 1.5707963, "(0, pi/2)"),
-            ("step.max_output_change", s.max_output_change, s.max_output_change > 0.0, "(0, inf)"),
-            ("theta", self.theta, (0.0..1.0).contains(&self.theta), "[0, 1)"),
-            ("max_steps", self.max_steps as f64, self.max_steps >= 1, "[1, inf)"),
+            (
+                "step.max_angle",
+                s.max_angle,
+                s.max_angle > 0.0 && s.max_angle < 1.5707963,
+                "(0, pi/2)",
+            ),
+            (
+                "step.max_output_change",
+                s.max_output_change,
+                s.max_output_change > 0.0,
+                "(0, inf)",
+            ),
+            (
+                "theta",
+                self.theta,
+                (0.0..1.0).contains(&self.theta),
+                "[0, 1)",
+            ),
+            (
+                "max_steps",
+                self.max_steps as f64,
+                self.max_steps >= 1,
+                "[1, inf)",
+            ),
         ];
         for (field, value, ok, range) in checks {
             if !ok || value.is_nan() {

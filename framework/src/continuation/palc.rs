@@ -5,7 +5,9 @@
 use num_dual::Dual64;
 
 use super::arclength::{dot, tangent, Arclength};
-use super::branch::{Branch, BranchPoint, ContinuationError, Location, SpecialKind, SpecialPoint, StopReason};
+use super::branch::{
+    Branch, BranchPoint, ContinuationError, Location, SpecialKind, SpecialPoint, StopReason,
+};
 use super::fold::locate_fold;
 use super::options::{ContinuationOptions, Direction, Folds};
 use crate::linalg::LinearSolver;
@@ -38,7 +40,14 @@ impl<M: Model + Clone> Run<'_, M> {
         }
     }
 
-    fn point(&self, u: &[f64], tau: &[f64], ds: f64, iterations: usize, stable: Option<bool>) -> (BranchPoint, Solution) {
+    fn point(
+        &self,
+        u: &[f64],
+        tau: &[f64],
+        ds: f64,
+        iterations: usize,
+        stable: Option<bool>,
+    ) -> (BranchPoint, Solution) {
         let solution = self.problem.solution_from(u, &self.active);
         let k = self.active.len();
         let tail = &u[u.len() - k..];
@@ -64,7 +73,12 @@ impl<M: Model + Clone> Run<'_, M> {
         };
         let ya = lift(0..m);
         let yb = lift((nodes - 1) * m..nodes * m);
-        let mut p: Vec<Dual64> = self.problem.parameter_values().iter().map(|&v| Dual64::from(v)).collect();
+        let mut p: Vec<Dual64> = self
+            .problem
+            .parameter_values()
+            .iter()
+            .map(|&v| Dual64::from(v))
+            .collect();
         for (s, &i) in self.active.iter().enumerate() {
             p[i] = Dual64::new(u[nodes * m + s], tau[nodes * m + s]);
         }
@@ -74,10 +88,17 @@ impl<M: Model + Clone> Run<'_, M> {
     }
 
     fn locate_fold_between(&self, index: usize, candidates: [(&[f64], &[f64]); 2]) -> SpecialPoint {
-        let pick = if candidates[0].1.last().unwrap_or(&0.0).abs() <= candidates[1].1.last().unwrap_or(&0.0).abs() { 0 } else { 1 };
+        let pick = if candidates[0].1.last().unwrap_or(&0.0).abs()
+            <= candidates[1].1.last().unwrap_or(&0.0).abs()
+        {
+            0
+        } else {
+            1
+        };
         let (u, tau) = candidates[pick];
         let located = match self.options.folds {
-            Folds::Locate => locate_fold(&self.problem, self.lambda, u, tau, &self.options.newton).map_err(|e| e.to_string()),
+            Folds::Locate => locate_fold(&self.problem, self.lambda, u, tau, &self.options.newton)
+                .map_err(|e| e.to_string()),
             _ => Err("location not requested".to_string()),
         };
         self.special(SpecialKind::Fold, index, u, located)
@@ -87,9 +108,15 @@ impl<M: Model + Clone> Run<'_, M> {
         let nodes_values = u.len() - self.active.len();
         let attempt = || -> Result<super::fold::LocatedFold, String> {
             let mut prescribed = self.problem.clone();
-            let value = self.problem.solution_from(u, &self.active).output(output).unwrap_or(f64::NAN);
+            let value = self
+                .problem
+                .solution_from(u, &self.active)
+                .output(output)
+                .unwrap_or(f64::NAN);
             prescribed.set_values(&self.problem.solution_from(u, &self.active).params);
-            prescribed.prescribe(output, value).map_err(|e| e.to_string())?;
+            prescribed
+                .prescribe(output, value)
+                .map_err(|e| e.to_string())?;
             let lambda_name = self.problem.parameter_names()[self.lambda].clone();
             prescribed.free(&lambda_name).map_err(|e| e.to_string())?;
             let target = prescribed.index(output).map_err(|e| e.to_string())?;
@@ -98,12 +125,26 @@ impl<M: Model + Clone> Run<'_, M> {
             let mut t = tau.to_vec();
             t.push(0.0);
             debug_assert_eq!(v.len(), nodes_values + self.active.len() + 1);
-            locate_fold(&prescribed, target, &v, &t, &self.options.newton).map_err(|e| e.to_string())
+            locate_fold(&prescribed, target, &v, &t, &self.options.newton)
+                .map_err(|e| e.to_string())
         };
-        self.special(SpecialKind::OutputExtremum { output: output.to_string() }, index, u, attempt())
+        self.special(
+            SpecialKind::OutputExtremum {
+                output: output.to_string(),
+            },
+            index,
+            u,
+            attempt(),
+        )
     }
 
-    fn special(&self, kind: SpecialKind, index: usize, u: &[f64], located: Result<super::fold::LocatedFold, String>) -> SpecialPoint {
+    fn special(
+        &self,
+        kind: SpecialKind,
+        index: usize,
+        u: &[f64],
+        located: Result<super::fold::LocatedFold, String>,
+    ) -> SpecialPoint {
         let names = self.problem.parameter_names();
         let stable_before = self.branch.points.last().and_then(|p| p.stable);
         match located {
@@ -113,9 +154,15 @@ impl<M: Model + Clone> Run<'_, M> {
                     kind,
                     index,
                     parameter: s.params[self.lambda],
-                    free: self.active[..self.active.len() - 1].iter().map(|&i| s.parameter(&names[i]).unwrap_or(f64::NAN)).collect(),
+                    free: self.active[..self.active.len() - 1]
+                        .iter()
+                        .map(|&i| s.parameter(&names[i]).unwrap_or(f64::NAN))
+                        .collect(),
                     outputs: s.outputs.clone(),
-                    location: Location::Converged { residual: fold.residual, iterations: fold.iterations },
+                    location: Location::Converged {
+                        residual: fold.residual,
+                        iterations: fold.iterations,
+                    },
                     stable_before,
                     located: Some(Box::new(fold)),
                 }
@@ -146,7 +193,9 @@ impl<M: Model + Clone> Run<'_, M> {
             if let Some(i) = self.branch.output_names.iter().position(|n| n == name) {
                 let v = point.outputs[i];
                 if v < *lo || v > *hi {
-                    return Some(StopReason::OutputBound { output: name.clone() });
+                    return Some(StopReason::OutputBound {
+                        output: name.clone(),
+                    });
                 }
             }
         }
@@ -168,7 +217,11 @@ impl Palc {
         options: &ContinuationOptions,
         observer: &mut O,
     ) -> Result<Branch, ContinuationError> {
-        let free_names: Vec<String> = problem.free_parameters().iter().map(|&i| problem.parameter_names()[i].clone()).collect();
+        let free_names: Vec<String> = problem
+            .free_parameters()
+            .iter()
+            .map(|&i| problem.parameter_names()[i].clone())
+            .collect();
         let mut run = Run {
             problem: problem.clone(),
             lambda: 0,
@@ -183,7 +236,12 @@ impl Palc {
         run.problem.set_values(&start.params);
         run.lambda = match run.problem.index(parameter) {
             Ok(i) if !problem.free_parameters().contains(&i) => i,
-            Ok(_) => return Err(run.fail(format!("`{parameter}` is free; continue in a fixed parameter"), 0.0)),
+            Ok(_) => {
+                return Err(run.fail(
+                    format!("`{parameter}` is free; continue in a fixed parameter"),
+                    0.0,
+                ))
+            }
             Err(e) => return Err(run.fail(e.to_string(), 0.0)),
         };
         run.active = problem.free_parameters().to_vec();
@@ -191,7 +249,13 @@ impl Palc {
         let n_nodal = start.values.len();
         let k = run.active.len();
         run.weights = (0..n_nodal + k)
-            .map(|j| if j < n_nodal { options.theta / n_nodal as f64 } else { (1.0 - options.theta) / k as f64 })
+            .map(|j| {
+                if j < n_nodal {
+                    options.theta / n_nodal as f64
+                } else {
+                    (1.0 - options.theta) / k as f64
+                }
+            })
             .collect();
         let result = self.follow(&mut run, start, observer);
         observer.on_finish(&run.branch);
@@ -201,7 +265,12 @@ impl Palc {
         }
     }
 
-    fn follow<M: Model + Clone, O: Observer>(&self, run: &mut Run<'_, M>, start: &Solution, observer: &mut O) -> Result<(), (String, f64)> {
+    fn follow<M: Model + Clone, O: Observer>(
+        &self,
+        run: &mut Run<'_, M>,
+        start: &Solution,
+        observer: &mut O,
+    ) -> Result<(), (String, f64)> {
         let options = run.options;
         let problem = run.problem.clone();
         let active = run.active.clone();
@@ -209,10 +278,15 @@ impl Palc {
         let mut solver = LinearSolver::new(options.newton.linear_algebra);
         let mut u = problem.unknowns(&start.values, &active);
         let n = u.len();
-        let sign = if options.direction == Direction::Increasing { 1.0 } else { -1.0 };
+        let sign = if options.direction == Direction::Increasing {
+            1.0
+        } else {
+            -1.0
+        };
         let mut e_lambda = vec![0.0; n];
         e_lambda[n - 1] = sign;
-        let mut tau = tangent(&system, &u, &e_lambda, &run.weights, &mut solver).map_err(|e| (format!("no tangent at the start: {e}"), 0.0))?;
+        let mut tau = tangent(&system, &u, &e_lambda, &run.weights, &mut solver)
+            .map_err(|e| (format!("no tangent at the start: {e}"), 0.0))?;
         let mut ds = options.step.initial;
         let mut stable = options.start_stable;
         let (first, solution) = run.point(&u, &tau, 0.0, start.newton_iterations, stable);
@@ -226,7 +300,12 @@ impl Palc {
         let mut direction: Vec<f64> = tau.iter().zip(&run.weights).map(|(t, w)| t * w).collect();
         while run.branch.points.len() <= options.max_steps {
             let predicted: Vec<f64> = u.iter().zip(&tau).map(|(x, t)| x + ds * t).collect();
-            let corrector = Arclength { inner: &system, anchor: &u, direction: &direction, ds };
+            let corrector = Arclength {
+                inner: &system,
+                anchor: &u,
+                direction: &direction,
+                ds,
+            };
             let corrected = newton::solve(&corrector, predicted, &options.newton, &mut solver);
             let (u_new, iterations) = match corrected {
                 Ok(report) => (report.last_iterate.clone(), report.iterations),
@@ -244,8 +323,16 @@ impl Palc {
             };
             let cos = dot(&run.weights, &tau_new, &tau).clamp(-1.0, 1.0);
             let (point, solution) = run.point(&u_new, &tau_new, ds, iterations, stable);
-            let last = run.branch.points.last().map(|p| p.outputs.clone()).unwrap_or_default();
-            let jump = point.outputs.iter().zip(&last).any(|(a, b)| (a - b).abs() > options.step.max_output_change * b.abs().max(1.0));
+            let last = run
+                .branch
+                .points
+                .last()
+                .map(|p| p.outputs.clone())
+                .unwrap_or_default();
+            let jump =
+                point.outputs.iter().zip(&last).any(|(a, b)| {
+                    (a - b).abs() > options.step.max_output_change * b.abs().max(1.0)
+                });
             if (cos.acos() > options.step.max_angle || jump) && ds > options.step.min * 2.0 {
                 ds *= 0.5;
                 continue;
@@ -262,7 +349,11 @@ impl Palc {
             for name in &options.extrema {
                 if let Some(j) = run.branch.output_names.iter().position(|o| o == name) {
                     if new_slopes[j].signum() != slopes[j].signum() {
-                        let (uu, tt) = if slopes[j].abs() < new_slopes[j].abs() { (&u, &tau) } else { (&u_new, &tau_new) };
+                        let (uu, tt) = if slopes[j].abs() < new_slopes[j].abs() {
+                            (&u, &tau)
+                        } else {
+                            (&u_new, &tau_new)
+                        };
                         let special = run.locate_extremum(name, index, uu, tt);
                         observer.on_special(&special);
                         run.branch.specials.push(special);
@@ -284,7 +375,8 @@ impl Palc {
                 run.branch.stop = Some(reason);
                 return Ok(());
             }
-            let factor = (options.step.target_iterations as f64 / iterations.max(1) as f64).clamp(0.5, 2.0);
+            let factor =
+                (options.step.target_iterations as f64 / iterations.max(1) as f64).clamp(0.5, 2.0);
             ds = (ds * factor).min(options.step.max);
         }
         run.branch.stop = Some(StopReason::MaxSteps);

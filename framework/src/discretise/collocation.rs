@@ -53,7 +53,12 @@ pub fn residual_estimate<M: Model>(
     let x = mesh.nodes();
     let mut f = vec![0.0; values.len()];
     for (i, &xi) in x.iter().enumerate() {
-        model.rhs(xi, &values[i * m..(i + 1) * m], params, &mut f[i * m..(i + 1) * m]);
+        model.rhs(
+            xi,
+            &values[i * m..(i + 1) * m],
+            params,
+            &mut f[i * m..(i + 1) * m],
+        );
     }
     let s = (3.0_f64 / 7.0).sqrt() * 0.5;
     let mut y = vec![0.0; m];
@@ -62,7 +67,10 @@ pub fn residual_estimate<M: Model>(
     (0..mesh.intervals())
         .map(|i| {
             let h = x[i + 1] - x[i];
-            let (ya, yb) = (&values[i * m..(i + 1) * m], &values[(i + 1) * m..(i + 2) * m]);
+            let (ya, yb) = (
+                &values[i * m..(i + 1) * m],
+                &values[(i + 1) * m..(i + 2) * m],
+            );
             let (fa, fb) = (&f[i * m..(i + 1) * m], &f[(i + 1) * m..(i + 2) * m]);
             let mut squares = [0.0; 3];
             for (k, t) in [0.5 - s, 0.5, 0.5 + s].into_iter().enumerate() {

@@ -1,16 +1,26 @@
 //! Banded LU with partial pivoting (LAPACK `dgbtf2`), the structured fast
-//! path for discretised BVPs with separated boundary conditions and no free
-//! parameters.
+//! path for discretised BVPs with separated boundary conditions, including
+//! bordered ones (free parameters, the arclength row).
 //!
-//! Rows are ordered `[boundary rows at a; interval rows; boundary rows at b]`,
-//! which makes the matrix banded with `kl = n_a + m − 1` sub- and
-//! `ku = max(2m − 1 − n_a, m − 1)` super-diagonals. Partial pivoting within
-//! the band keeps the factorisation safe at the cost of `kl` extra
-//! super-diagonals of fill, as in LAPACK.
+//! The block Jacobian is embedded, exactly, in a larger banded system whose
+//! unknowns per node are `[y_i (m), p_i (k), s_i (e)]`:
+//!
+//! * each interval row uses its own copy `p_i` of the parameters, and
+//!   `p_{i+1} − p_i = 0` ties the copies together (the Ascher–Russell trick
+//!   of parameters as constant states);
+//! * each dense extra row `c·x = g` becomes the running sum
+//!   `s_0 = c_0·y_0`, `s_{i+1} − s_i = c_{i+1}·y_{i+1}` (+ the parameter
+//!   part at the last node), `s_N = g`;
+//! * boundary rows at `a` use `p_0`, those at `b` use `p_N`.
+//!
+//! Rows are ordered node by node, which makes the system banded with width
+//! about `4(m + k + e)`; it is nonsingular exactly when the original is, and
+//! partial pivoting within the band keeps the factorisation safe, as in
+//! LAPACK. Boundary rows coupling both ends fall back to sparse LU.
 
 use crate::jacobian::Jacobian;
 
-/// A banded matrix factorised in place, with the row order it was built in.
+/// A banded matrix factorised in place, and how it embeds the Jacobian.
 #[derive(Clone, Debug, Default)]
 pub struct BandedLu {
     n: usize,
@@ -19,18 +29,45 @@ pub struct BandedLu {
     ldab: usize,
     ab: Vec<f64>,
     pivots: Vec<usize>,
-    /// `row_order[band_row] = jacobian_row`.
-    row_order: Vec<usize>,
+    layout: Embedding,
+}
+
+/// Where the rows and unknowns of the Jacobian sit in the banded system.
+#[derive(Clone, Debug, Default)]
+struct Embedding {
+    /// Unknowns per node `M = m + k + e`.
+    per_node: usize,
+    states: usize,
+    params: usize,
+    intervals: usize,
+    /// `rhs_row[band_row] = Some(jacobian_row)`, or `None` for a zero right-hand side.
+    rhs_row: Vec<Option<usize>>,
+}
+
+impl Embedding {
+    /// Original column of banded column `c`, for error messages.
+    fn original_column(&self, c: usize) -> usize {
+        let (node, v) = (c / self.per_node, c % self.per_node);
+        if v < self.states {
+            node * self.states + v
+        } else {
+            (self.intervals + 1) * self.states
+                + (v - self.states).min(self.params.saturating_sub(1))
+        }
+    }
 }
 
 impl BandedLu {
-    /// Copy `jac` into band storage, or `None` if it has free parameters,
-    /// extra rows or boundary rows that couple both ends.
+    /// Embed `jac` in band storage, or `None` if a boundary row couples both ends.
     pub fn assemble(&mut self, jac: &Jacobian) -> Option<()> {
-        if jac.params != 0 || jac.extra_rows != 0 || jac.boundary_rows != jac.states {
-            return None;
-        }
-        let (m, n_int, w) = (jac.states, jac.intervals, jac.local_width());
+        let (m, k, e, n_int, w) = (
+            jac.states,
+            jac.params,
+            jac.extra_rows,
+            jac.intervals,
+            jac.local_width(),
+        );
+        let big_m = m + k + e;
         let touches = |r: usize, range: std::ops::Range<usize>| {
             jac.boundary[r * w..(r + 1) * w][range]
                 .iter()
@@ -44,50 +81,119 @@ impl BandedLu {
                 (false, true) => at_b.push(r),
             }
         }
-        let na = at_a.len();
-        let n = jac.columns();
-        self.n = n;
-        self.kl = na + m - 1;
-        self.ku = (2 * m - 1 - na).max(m - 1);
-        self.ldab = 2 * self.kl + self.ku + 1;
-        self.ab.clear();
-        self.ab.resize(self.ldab * n, 0.0);
-        self.row_order.clear();
+        let cols = jac.columns();
+        let n = (n_int + 1) * big_m;
+        let mut entries: Vec<(usize, usize, f64)> = Vec::with_capacity(jac.blocks.len() * 2);
+        let mut rhs_row: Vec<Option<usize>> = Vec::with_capacity(n);
         let bc_base = n_int * m;
-        for (band_row, &r) in at_a.iter().enumerate() {
-            self.row_order.push(bc_base + r);
+        let extra_base = bc_base + jac.boundary_rows;
+        let push_boundary = |rows: &[usize],
+                             node: usize,
+                             offset: usize,
+                             entries: &mut Vec<(usize, usize, f64)>,
+                             rhs_row: &mut Vec<Option<usize>>| {
+            for &r in rows {
+                let row = rhs_row.len();
+                rhs_row.push(Some(bc_base + r));
+                for c in 0..m {
+                    entries.push((row, node * big_m + c, jac.boundary[r * w + offset + c]));
+                }
+                for l in 0..k {
+                    entries.push((row, node * big_m + m + l, jac.boundary[r * w + 2 * m + l]));
+                }
+            }
+        };
+        push_boundary(&at_a, 0, 0, &mut entries, &mut rhs_row);
+        for x in 0..e {
+            let row = rhs_row.len();
+            rhs_row.push(None);
+            entries.push((row, m + k + x, 1.0));
             for c in 0..m {
-                self.set(band_row, c, jac.boundary[r * w + c]);
+                entries.push((row, c, -jac.extra[x * cols + c]));
             }
         }
         for i in 0..n_int {
             for r in 0..m {
-                let band_row = na + i * m + r;
-                self.row_order.push(i * m + r);
+                let row = rhs_row.len();
+                rhs_row.push(Some(i * m + r));
+                let block = &jac.blocks[(i * m + r) * w..(i * m + r + 1) * w];
                 for c in 0..2 * m {
-                    self.set(band_row, i * m + c, jac.blocks[(i * m + r) * w + c]);
+                    entries.push((row, (i + c / m) * big_m + c % m, block[c]));
+                }
+                for l in 0..k {
+                    entries.push((row, i * big_m + m + l, block[2 * m + l]));
+                }
+            }
+            for l in 0..k {
+                let row = rhs_row.len();
+                rhs_row.push(None);
+                entries.push((row, (i + 1) * big_m + m + l, 1.0));
+                entries.push((row, i * big_m + m + l, -1.0));
+            }
+            for x in 0..e {
+                let row = rhs_row.len();
+                rhs_row.push(None);
+                let s = m + k + x;
+                entries.push((row, (i + 1) * big_m + s, 1.0));
+                entries.push((row, i * big_m + s, -1.0));
+                for c in 0..m {
+                    entries.push((
+                        row,
+                        (i + 1) * big_m + c,
+                        -jac.extra[x * cols + (i + 1) * m + c],
+                    ));
+                }
+                if i + 1 == n_int {
+                    for l in 0..k {
+                        entries.push((
+                            row,
+                            n_int * big_m + m + l,
+                            -jac.extra[x * cols + (n_int + 1) * m + l],
+                        ));
+                    }
                 }
             }
         }
-        for (pos, &r) in at_b.iter().enumerate() {
-            let band_row = na + n_int * m + pos;
-            self.row_order.push(bc_base + r);
-            for c in 0..m {
-                self.set(band_row, n_int * m + c, jac.boundary[r * w + m + c]);
+        push_boundary(&at_b, n_int, m, &mut entries, &mut rhs_row);
+        for x in 0..e {
+            let row = rhs_row.len();
+            rhs_row.push(Some(extra_base + x));
+            entries.push((row, n_int * big_m + m + k + x, 1.0));
+        }
+        if rhs_row.len() != n {
+            return None;
+        }
+        let (mut kl, mut ku) = (0usize, 0usize);
+        for &(r, c, _) in &entries {
+            if r > c {
+                kl = kl.max(r - c);
+            } else {
+                ku = ku.max(c - r);
             }
         }
+        self.n = n;
+        self.kl = kl;
+        self.ku = ku;
+        self.ldab = 2 * kl + ku + 1;
+        self.ab.clear();
+        self.ab.resize(self.ldab * n, 0.0);
+        for (r, c, v) in entries {
+            let i = self.index(r, c);
+            self.ab[i] += v;
+        }
+        self.layout = Embedding {
+            per_node: big_m,
+            states: m,
+            params: k,
+            intervals: n_int,
+            rhs_row,
+        };
         Some(())
     }
 
     #[inline]
     fn index(&self, i: usize, j: usize) -> usize {
         j * self.ldab + self.kl + self.ku + i - j
-    }
-
-    #[inline]
-    fn set(&mut self, i: usize, j: usize, v: f64) {
-        let k = self.index(i, j);
-        self.ab[k] = v;
     }
 
     /// Factorise in place.
@@ -112,7 +218,7 @@ impl BandedLu {
             }
             self.pivots[j] = j + p;
             if best == 0.0 || !best.is_finite() {
-                return Err(j);
+                return Err(self.layout.original_column(j));
             }
             ju = ju.max((j + ku + p).min(n - 1));
             if p != 0 {
@@ -140,10 +246,15 @@ impl BandedLu {
         Ok(())
     }
 
-    /// Solve `J x = b` in place (`b` in the Jacobian's row order).
+    /// Solve `J x = b` in place (`b` and `x` in the Jacobian's order).
     pub fn solve(&self, b: &mut [f64]) {
         let (n, kl) = (self.n, self.kl);
-        let mut x: Vec<f64> = self.row_order.iter().map(|&r| b[r]).collect();
+        let mut x: Vec<f64> = self
+            .layout
+            .rhs_row
+            .iter()
+            .map(|r| r.map_or(0.0, |r| b[r]))
+            .collect();
         for j in 0..n {
             let p = self.pivots[j];
             if p != j {
@@ -162,6 +273,18 @@ impl BandedLu {
                 x[i] -= self.ab[self.index(i, j)] * xj;
             }
         }
-        b.copy_from_slice(&x);
+        let Embedding {
+            per_node,
+            states,
+            params,
+            intervals,
+            ..
+        } = self.layout;
+        for node in 0..=intervals {
+            b[node * states..(node + 1) * states]
+                .copy_from_slice(&x[node * per_node..node * per_node + states]);
+        }
+        let p0 = (intervals + 1) * states;
+        b[p0..p0 + params].copy_from_slice(&x[states..states + params]);
     }
 }

@@ -19,14 +19,20 @@ type Shape = (usize, usize, usize, usize, usize);
 #[derive(Default)]
 pub struct SparseLu {
     shape: Option<Shape>,
-    symbolic: Option<(SymbolicSparseColMat<usize>, Argsort<usize>, SymbolicLu<usize>)>,
+    symbolic: Option<(
+        SymbolicSparseColMat<usize>,
+        Argsort<usize>,
+        SymbolicLu<usize>,
+    )>,
     values: Vec<f64>,
     lu: Option<Lu<usize, f64>>,
 }
 
 impl std::fmt::Debug for SparseLu {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("SparseLu").field("shape", &self.shape).finish()
+        f.debug_struct("SparseLu")
+            .field("shape", &self.shape)
+            .finish()
     }
 }
 
@@ -42,7 +48,13 @@ impl SparseLu {
     /// # Errors
     /// [`LinearSolveError::Sparse`] when faer fails or the matrix is singular.
     pub fn factor(&mut self, jac: &Jacobian) -> Result<(), LinearSolveError> {
-        let shape = (jac.states, jac.intervals, jac.params, jac.boundary_rows, jac.extra_rows);
+        let shape = (
+            jac.states,
+            jac.intervals,
+            jac.params,
+            jac.boundary_rows,
+            jac.extra_rows,
+        );
         let n = jac.columns();
         if self.shape != Some(shape) {
             let mut pairs = Vec::new();
@@ -61,7 +73,8 @@ impl SparseLu {
         jac.for_each(|_, _, v| self.values.push(v));
         let matrix = SparseColMat::new_from_argsort(symbolic.clone(), argsort, &self.values)
             .map_err(sparse_error)?;
-        let lu = Lu::try_new_with_symbolic(symbolic_lu.clone(), matrix.as_ref()).map_err(sparse_error)?;
+        let lu = Lu::try_new_with_symbolic(symbolic_lu.clone(), matrix.as_ref())
+            .map_err(sparse_error)?;
         self.lu = Some(lu);
         Ok(())
     }
@@ -71,7 +84,10 @@ impl SparseLu {
     /// # Errors
     /// [`LinearSolveError::Sparse`] if nothing is factorised or the result is not finite.
     pub fn solve(&self, b: &mut [f64]) -> Result<(), LinearSolveError> {
-        let lu = self.lu.as_ref().ok_or_else(|| sparse_error("not factorised"))?;
+        let lu = self
+            .lu
+            .as_ref()
+            .ok_or_else(|| sparse_error("not factorised"))?;
         let n = b.len();
         lu.solve_in_place(MatMut::from_column_major_slice_mut(b, n, 1));
         if b.iter().all(|v| v.is_finite()) {

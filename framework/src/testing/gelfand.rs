@@ -18,7 +18,10 @@ impl Model for Gelfand {
         (0.0, 1.0)
     }
     fn parameters(&self) -> Vec<Parameter> {
-        vec![Parameter::new("lambda", 1.0), Parameter::new("epsilon", 0.2)]
+        vec![
+            Parameter::new("lambda", 1.0),
+            Parameter::new("epsilon", 0.2),
+        ]
     }
     fn rhs<D: Scalar>(&self, _x: f64, y: &[D], p: &[D], dy: &mut [D]) {
         dy[0] = y[1];

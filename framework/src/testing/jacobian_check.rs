@@ -17,7 +17,11 @@ pub fn check_jacobian<S: NonlinearSystem>(system: &S, u: &[f64]) -> f64 {
     let mut dense = vec![0.0; rows * n];
     jac.for_each(|r, c, v| dense[r * n + c] += v);
     let row_scale: Vec<f64> = (0..rows)
-        .map(|r| dense[r * n..(r + 1) * n].iter().fold(1e-300_f64, |a, v| a.max(v.abs())))
+        .map(|r| {
+            dense[r * n..(r + 1) * n]
+                .iter()
+                .fold(1e-300_f64, |a, v| a.max(v.abs()))
+        })
         .collect();
     let mut up = u.to_vec();
     let (mut rp, mut rm) = (vec![0.0; rows], vec![0.0; rows]);

@@ -14,7 +14,12 @@ impl LinearPair {
         let pi = std::f64::consts::PI;
         let (s, c) = (pi * x).sin_cos();
         let e = x.exp();
-        [e * s, e * (s + pi * c), (2.0 * x).cos(), -2.0 * (2.0 * x).sin()]
+        [
+            e * s,
+            e * (s + pi * c),
+            (2.0 * x).cos(),
+            -2.0 * (2.0 * x).sin(),
+        ]
     }
 
     fn sources(x: f64) -> (f64, f64) {
@@ -86,7 +91,11 @@ impl Model for PolarNonlinear {
     fn rhs<D: Scalar>(&self, x: f64, y: &[D], _p: &[D], dy: &mut [D]) {
         dy[0] = y[1];
         let forcing = -y[0].exp() + Self::source(x);
-        dy[1] = if x == 0.0 { forcing * 0.5 } else { -y[1] / x + forcing };
+        dy[1] = if x == 0.0 {
+            forcing * 0.5
+        } else {
+            -y[1] / x + forcing
+        };
     }
     fn boundary<D: Scalar>(&self, ya: &[D], yb: &[D], _p: &[D], r: &mut [D]) {
         r[0] = ya[1];

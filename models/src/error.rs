@@ -1,0 +1,81 @@
+//! Typed errors of the models: each names the parameter, its value and the
+//! allowed range.
+
+use thiserror::Error;
+
+/// A parameter outside the range where a model holds.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("{name} = {value} is outside {range}")]
+pub struct ParameterError {
+    /// Parameter name as the user wrote it.
+    pub name: String,
+    /// The offending value.
+    pub value: f64,
+    /// The allowed range.
+    pub range: String,
+}
+
+impl ParameterError {
+    /// A new error.
+    pub fn new(name: impl Into<String>, value: f64, range: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            value,
+            range: range.into(),
+        }
+    }
+}
+
+/// Check `lo < value < hi` (open) and finiteness.
+///
+/// # Errors
+/// [`ParameterError`].
+pub fn check_open(name: &str, value: f64, lo: f64, hi: f64) -> Result<f64, ParameterError> {
+    if value.is_nan() || value <= lo || value >= hi {
+        return Err(ParameterError::new(name, value, format!("({lo}, {hi})")));
+    }
+    Ok(value)
+}
+
+/// Check `value > 0` and finite.
+///
+/// # Errors
+/// [`ParameterError`].
+pub fn check_positive(name: &str, value: f64) -> Result<f64, ParameterError> {
+    check_open(name, value, 0.0, f64::INFINITY)
+}
+
+/// Check `value ≥ 0` and finite.
+///
+/// # Errors
+/// [`ParameterError`].
+pub fn check_non_negative(name: &str, value: f64) -> Result<f64, ParameterError> {
+    if value.is_nan() || value < 0.0 || value.is_infinite() {
+        return Err(ParameterError::new(name, value, "[0, inf)"));
+    }
+    Ok(value)
+}
+
+/// A failure of a model computation.
+#[derive(Debug, Clone, Error)]
+#[non_exhaustive]
+pub enum ModelError {
+    /// Bad input.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    /// The BVP set-up was inconsistent (a bug, reported rather than panicking).
+    #[error(transparent)]
+    Setup(#[from] tabor_framework::error::SetupError),
+    /// A solve failed.
+    #[error(transparent)]
+    Solve(#[from] tabor_framework::error::SolveError),
+    /// A continuation failed; the branch so far is kept.
+    #[error(transparent)]
+    Continuation(#[from] Box<tabor_framework::continuation::ContinuationError>),
+    /// No pull-off point was found on the branch.
+    #[error("no force maximum found on the retraction branch up to delta = {delta_reached}")]
+    NoPullOff {
+        /// Largest displacement reached.
+        delta_reached: f64,
+    },
+}

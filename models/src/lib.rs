@@ -1,0 +1,20 @@
+//! # tabor-models
+//!
+//! Membrane adhesion models as plug-ins of `tabor-framework` (Zeng, Dai &
+//! Wang, *Adhesion of elastic membranes. Part I: a generalized Tabor
+//! parameter*, Proc. R. Soc. A, doi:10.1098/rspa.2025.0932):
+//!
+//! * [`micro`]: the Greenwood-type model, a clamped Föppl membrane under a
+//!   traction law (§4, Appendix B), with its pull-off force;
+//! * [`bradley`]: the rigid Bradley limit and the pressurized Bradley model;
+//! * [`tabor`]: the generalized Tabor parameter λ and its sub-parameters;
+//! * [`traction`]: traction–separation laws, one file each.
+//!
+//! No model writes a Jacobian: the framework differentiates them with dual numbers.
+#![warn(missing_docs)]
+
+pub mod bradley;
+pub mod error;
+pub mod micro;
+pub mod tabor;
+pub mod traction;

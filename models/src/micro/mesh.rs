@@ -1,0 +1,45 @@
+//! Meshes for the micro model: fine where the membrane meets the sphere,
+//! geometrically coarser towards the clamped edge.
+//!
+//! The contact radius scales as `√λ` (in units of √(z0 R_s)) and the
+//! contact line has a width of order one, so the fine zone spans
+//! `[0, min(𝓡_f, 2√λ + 8)]` with spacing `h`, and the spacing then grows by
+//! 4 % per interval up to `𝓡_f/50`. At `h = 0.05` this is a few hundred to
+//! two thousand intervals, against the authors' uniform 6000–15000.
+
+use tabor_framework::error::MeshError;
+use tabor_framework::mesh::Mesh;
+
+/// Default fine spacing (collocation; F_c converges like h⁴, see the tests).
+pub const DEFAULT_SPACING: f64 = 0.05;
+
+/// The mesh for membrane radius `rf`, Tabor parameter `lambda` and fine spacing `h`.
+///
+/// # Errors
+/// [`MeshError`] for non-positive or non-finite input.
+pub fn micro_mesh(rf: f64, lambda: f64, h: f64) -> Result<Mesh, MeshError> {
+    if !(rf > 0.0 && h > 0.0 && lambda > 0.0) || !rf.is_finite() || !lambda.is_finite() {
+        return Err(MeshError::Grading {
+            focus: rf,
+            ratio: h,
+        });
+    }
+    let fine_end = (2.0 * lambda.sqrt() + 8.0).min(rf);
+    let fine = (fine_end / h).ceil().max(1.0) as usize;
+    let mut nodes: Vec<f64> = (0..=fine)
+        .map(|i| fine_end * i as f64 / fine as f64)
+        .collect();
+    let mut x = fine_end;
+    let mut dx = fine_end / fine as f64;
+    let max_dx = (rf / 50.0).max(dx);
+    while x < rf {
+        dx = (dx * 1.04).min(max_dx);
+        if x + 1.5 * dx >= rf {
+            x = rf;
+        } else {
+            x += dx;
+        }
+        nodes.push(x);
+    }
+    Mesh::from_nodes(nodes)
+}

@@ -1,0 +1,13 @@
+//! The microscopic (Greenwood-type) membrane adhesion model: the clamped
+//! Föppl membrane under a traction law, its first solution, the retraction
+//! branch and the pull-off force.
+
+mod mesh;
+mod model;
+mod pulloff;
+mod start;
+
+pub use mesh::{micro_mesh, DEFAULT_SPACING};
+pub use model::{param, Micro};
+pub use pulloff::{MicroProblem, PullOff, Retraction};
+pub use start::solve_from_flat;

@@ -1,0 +1,294 @@
+//! The retraction branch and the pull-off force of the micro model.
+//!
+//! The sphere starts pressed in (`H = Δ − 1 − W_c = −0.2`, as in the
+//! authors' runs) with the membrane attached, and retracts: pseudo-arclength
+//! continuation in `Δ` follows the branch through its folds (jump-out and
+//! jump-in of a displacement-controlled test), with stability flags. The
+//! pull-off force `F_c = max F` along the branch is located as the fold of
+//! the force-controlled problem (force prescribed, `Δ` unknown), and its
+//! error is estimated by re-locating it on the mesh with every interval
+//! halved: `|F_h − F_{h/2}| / (2^p − 1)` for a scheme of order `p`.
+//! Because the collocation solution varies smoothly with `Δ`, there are no
+//! spurious force maxima each time the contact line crosses a node; if the
+//! branch shows several located maxima, the largest is taken.
+
+use tabor_framework::continuation::fold::{relocate, LocatedFold};
+use tabor_framework::continuation::{Bounds, ContinuationError, Location, StepControl};
+use tabor_framework::prelude::*;
+
+use super::mesh::micro_mesh;
+use super::model::{param, Micro};
+use super::start::solve_from_flat;
+use crate::error::{check_non_negative, check_positive, ModelError};
+use crate::tabor::{check_nu, combined_lambda, Dimensionless};
+use crate::traction::TractionLaw;
+
+/// Displacement below contact at which retraction starts (`H = −0.2`).
+pub const START_OFFSET: f64 = 0.8;
+
+/// A micro-model problem ready for retraction runs.
+#[derive(Clone, Debug)]
+pub struct MicroProblem<L: TractionLaw> {
+    /// The BVP (parameters as in [`param`]).
+    pub problem: BvpProblem<Micro<L>>,
+    /// The combined Tabor parameter λ (4.18).
+    pub lambda: f64,
+    /// Newton options for every solve.
+    pub newton: NewtonOptions,
+}
+
+/// A computed retraction branch.
+#[derive(Clone, Debug)]
+pub struct Retraction {
+    /// The branch in `delta`; outputs as in [`Micro`].
+    pub branch: Branch,
+    /// Apex height of the pressure-only bulge (0 without pressure); `H = Δ − 1 − W_c`.
+    pub w_c: f64,
+}
+
+/// The pull-off point.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct PullOff {
+    /// Pull-off force in units of πγR_s (on the refined mesh).
+    pub f_c: f64,
+    /// Error estimate of `f_c` from the two meshes.
+    pub f_c_error: f64,
+    /// Displacement Δ = δ/z0 at pull-off.
+    pub delta_c: f64,
+    /// The authors' displacement `H = Δ − 1 − W_c` at pull-off.
+    pub h_c: f64,
+    /// Apex height of the pressure bulge (0 without pressure).
+    pub w_c: f64,
+    /// Nodes of the refined mesh.
+    pub mesh_points: usize,
+    /// Steps of the retraction branch.
+    pub branch_steps: usize,
+    /// The solution at pull-off (refined mesh).
+    #[serde(skip)]
+    pub solution: Solution,
+}
+
+impl<L: TractionLaw> MicroProblem<L> {
+    /// The rescaled problem of Appendix B from dimensionless inputs.
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for inputs out of range.
+    pub fn rescaled(
+        law: L,
+        d: &Dimensionless,
+        spacing: f64,
+        scheme: Scheme,
+    ) -> Result<Self, ModelError> {
+        d.validate()?;
+        check_positive("spacing", spacing)?;
+        let l2 = d.lambda_e * d.lambda_e;
+        let start = [l2, d.t_psi(), d.p_psi(), START_OFFSET, d.nu, 1.0, 0.0];
+        Self::build(law, d.rf_bar, start, d.lambda(), spacing, scheme)
+    }
+
+    /// The five-parameter problem (4.7)–(4.13): Γ, 𝓡_s, 𝓡_f, P, 𝒯_pre.
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for inputs out of range.
+    #[allow(clippy::too_many_arguments)]
+    pub fn five_parameter(
+        law: L,
+        gamma: f64,
+        rs_bar: f64,
+        rf_bar: f64,
+        pressure: f64,
+        t_pre: f64,
+        nu: f64,
+        spacing: f64,
+        scheme: Scheme,
+    ) -> Result<Self, ModelError> {
+        check_positive("gamma", gamma)?;
+        check_positive("rs_bar", rs_bar)?;
+        check_positive("rf_bar", rf_bar)?;
+        check_non_negative("pressure", pressure)?;
+        check_non_negative("t_pre", t_pre)?;
+        check_nu(nu)?;
+        let rs2 = rs_bar * rs_bar;
+        let lambda_e = gamma.sqrt() * rs2;
+        let lambda_t = gamma * rs2 / t_pre;
+        let lambda_p = gamma * rs_bar.powf(8.0 / 3.0) / (pressure * rf_bar).powf(2.0 / 3.0);
+        let start = [
+            gamma * rs2,
+            t_pre,
+            pressure,
+            START_OFFSET,
+            nu,
+            1.0 / rs2,
+            0.0,
+        ];
+        Self::build(
+            law,
+            rf_bar,
+            start,
+            combined_lambda(lambda_e, lambda_t, lambda_p),
+            spacing,
+            scheme,
+        )
+    }
+
+    fn build(
+        law: L,
+        rf: f64,
+        start: [f64; 7],
+        lambda: f64,
+        spacing: f64,
+        scheme: Scheme,
+    ) -> Result<Self, ModelError> {
+        let mesh =
+            micro_mesh(rf, lambda, spacing).map_err(tabor_framework::error::SetupError::from)?;
+        let model = Micro { law, rf, start };
+        Ok(Self {
+            problem: BvpProblem::new(model, scheme, mesh)?,
+            lambda,
+            newton: NewtonOptions::default(),
+        })
+    }
+
+    /// Apex height `W_c` of the membrane bulged by pressure alone (adhesion
+    /// off); 0 without pressure.
+    ///
+    /// # Errors
+    /// [`ModelError::Solve`] if the bulge does not converge.
+    pub fn bulge_height(&self) -> Result<f64, ModelError> {
+        Ok(self.bulge()?.map(|s| s.values[0]).unwrap_or(0.0))
+    }
+
+    /// The pressure-only bulge (adhesion off), or `None` without pressure.
+    ///
+    /// # Errors
+    /// [`ModelError::Solve`] if it does not converge.
+    pub fn bulge(&self) -> Result<Option<Solution>, ModelError> {
+        if self.problem.parameter_values()[param::PRESSURE] == 0.0 {
+            return Ok(None);
+        }
+        let mut bulge = self.problem.clone();
+        bulge.set("adhesion", 0.0)?;
+        Ok(Some(solve_from_flat(&mut bulge, &self.newton)?))
+    }
+
+    /// The attached state at `Δ = delta`.
+    ///
+    /// # Errors
+    /// [`ModelError::Solve`] if the homotopy fails.
+    pub fn attached(&self, delta: f64) -> Result<Solution, ModelError> {
+        let mut problem = self.problem.clone();
+        problem.set("delta", delta)?;
+        solve_from_flat(&mut problem, &self.newton)
+    }
+
+    /// Retract from `H = −0.2` up to `Δ = delta_max`, or (with
+    /// `stop_after_pull_off`) until the force has passed its maximum and
+    /// either dropped below 90 % of it or the branch turned back (jump-out).
+    ///
+    /// # Errors
+    /// [`ModelError`] with the branch so far if the continuation fails.
+    pub fn retraction<O: Observer>(
+        &self,
+        delta_max: Option<f64>,
+        stop_after_pull_off: bool,
+        observer: &mut O,
+    ) -> Result<Retraction, ModelError> {
+        let w_c = self.bulge_height()?;
+        let start = self.attached(w_c + START_OFFSET)?;
+        let limit = delta_max.unwrap_or(w_c + 40.0 * self.lambda + 60.0);
+        let options = ContinuationOptions {
+            step: StepControl {
+                initial: 0.05,
+                max: 2.0 + 0.05 * self.lambda,
+                max_output_change: 0.1,
+                ..Default::default()
+            },
+            bounds: Bounds {
+                parameter_max: limit,
+                ..Default::default()
+            },
+            extrema: vec!["force".into()],
+            start_stable: Some(true),
+            max_steps: 5000,
+            newton: self.newton.clone(),
+            ..Default::default()
+        };
+        let mut peak = f64::NEG_INFINITY;
+        let mut stopper = tabor_framework::observe::OnPoint(|point: &BranchPoint, _: &Solution| {
+            let force = point.outputs[0];
+            peak = peak.max(force);
+            let passed = force < peak;
+            if stop_after_pull_off
+                && passed
+                && (force < 0.9 * peak || point.tangent_parameter < 0.0)
+            {
+                Flow::Stop
+            } else {
+                Flow::Continue
+            }
+        });
+        let mut both = (&mut stopper, observer);
+        let branch = Palc
+            .run(&self.problem, &start, "delta", &options, &mut both)
+            .map_err(|e: ContinuationError| ModelError::Continuation(Box::new(e)))?;
+        Ok(Retraction { branch, w_c })
+    }
+
+    /// The pull-off force with its two-mesh error estimate.
+    ///
+    /// # Errors
+    /// [`ModelError::NoPullOff`] if the branch shows no located force
+    /// maximum; otherwise as [`MicroProblem::retraction`].
+    pub fn pull_off<O: Observer>(&self, observer: &mut O) -> Result<PullOff, ModelError> {
+        let retraction = self.retraction(None, true, observer)?;
+        let branch = &retraction.branch;
+        let best = branch
+            .specials
+            .iter()
+            .filter(|s| matches!(s.location, Location::Converged { .. }) && s.located.is_some())
+            .filter(
+                |s| matches!(&s.kind, SpecialKind::OutputExtremum { output } if output == "force"),
+            )
+            .max_by(|a, b| a.outputs[0].total_cmp(&b.outputs[0]));
+        let Some(best) = best else {
+            return Err(ModelError::NoPullOff {
+                delta_reached: branch
+                    .points
+                    .last()
+                    .map(|p| p.parameter)
+                    .unwrap_or(f64::NAN),
+            });
+        };
+        let Some(coarse) = best.located.as_deref() else {
+            return Err(ModelError::NoPullOff {
+                delta_reached: best.parameter,
+            });
+        };
+        let fine = self.relocate_refined(coarse)?;
+        let f_coarse = coarse.solution.outputs[0];
+        let f_fine = fine.solution.outputs[0];
+        let order = self.problem.scheme.order() as i32;
+        let delta_c = fine.solution.params[param::DELTA];
+        Ok(PullOff {
+            f_c: f_fine,
+            f_c_error: (f_fine - f_coarse).abs() / (2f64.powi(order) - 1.0),
+            delta_c,
+            h_c: delta_c - 1.0 - retraction.w_c,
+            w_c: retraction.w_c,
+            mesh_points: fine.solution.mesh.nodes().len(),
+            branch_steps: branch.points.len(),
+            solution: fine.solution,
+        })
+    }
+
+    /// Re-locate a force maximum on the mesh with every interval halved.
+    fn relocate_refined(&self, coarse: &LocatedFold) -> Result<LocatedFold, ModelError> {
+        let mut refined = self.problem.clone();
+        refined.mesh = refined.mesh.halved();
+        refined.set_values(&coarse.solution.params[..refined.parameter_values().len()]);
+        refined.prescribe("force", coarse.solution.outputs[0])?;
+        refined.free("delta")?;
+        let target = refined.index("force")?;
+        Ok(relocate(&refined, target, coarse, &self.newton)?)
+    }
+}

@@ -1,0 +1,30 @@
+//! Lennard-Jones 3–9 law, paper eq. (2.3): `σ = (8γ/3z0)[(z0/g)³ − (z0/g)⁹]`.
+
+use super::TractionLaw;
+use tabor_framework::Scalar;
+
+/// `t(G) = (8/3)(G⁻³ − G⁻⁹)`, `U(G) = (4/3)G⁻² − (1/3)G⁻⁸`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Lj39;
+
+impl TractionLaw for Lj39 {
+    fn name(&self) -> String {
+        "lj-3-9".into()
+    }
+    fn traction<D: Scalar>(&self, gap: D) -> D {
+        let g3 = gap.powi(-3);
+        (g3 - g3 * g3 * g3) * (8.0 / 3.0)
+    }
+    fn potential<D: Scalar>(&self, gap: D) -> D {
+        let g2 = gap.powi(-2);
+        g2 * (4.0 / 3.0) - g2.powi(4) * (1.0 / 3.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn consistent() {
+        super::super::checks::law_is_consistent(&super::Lj39);
+    }
+}

@@ -1,0 +1,56 @@
+//! General Lennard-Jones n–m law `t ∝ G⁻ⁿ − G⁻ᵐ` (m > n > 1); n = 3, m = 9 is eq. (2.3).
+
+use super::TractionLaw;
+use crate::error::ParameterError;
+use tabor_framework::Scalar;
+
+/// `t(G) = C (G⁻ⁿ − G⁻ᵐ)` with `C = 1/(1/(n−1) − 1/(m−1))` so that `∫₁^∞ t = 1`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LjNm {
+    n: i32,
+    m: i32,
+}
+
+impl LjNm {
+    /// A law with exponents `1 < n < m`.
+    ///
+    /// # Errors
+    /// [`ParameterError`] naming the exponent out of range.
+    pub fn new(n: i32, m: i32) -> Result<Self, ParameterError> {
+        if n < 2 {
+            return Err(ParameterError::new("n", n as f64, "[2, m)"));
+        }
+        if m <= n {
+            return Err(ParameterError::new("m", m as f64, "(n, inf)"));
+        }
+        Ok(Self { n, m })
+    }
+
+    fn scale(&self) -> f64 {
+        1.0 / (1.0 / (self.n - 1) as f64 - 1.0 / (self.m - 1) as f64)
+    }
+}
+
+impl TractionLaw for LjNm {
+    fn name(&self) -> String {
+        format!("lj-{}-{}", self.n, self.m)
+    }
+    fn traction<D: Scalar>(&self, gap: D) -> D {
+        (gap.powi(-self.n) - gap.powi(-self.m)) * self.scale()
+    }
+    fn potential<D: Scalar>(&self, gap: D) -> D {
+        let (n, m) = ((self.n - 1) as f64, (self.m - 1) as f64);
+        (gap.powi(1 - self.n) / n - gap.powi(1 - self.m) / m) * self.scale()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn consistent_and_validated() {
+        super::super::checks::law_is_consistent(&LjNm::new(4, 10).unwrap());
+        assert!(LjNm::new(5, 5).is_err());
+    }
+}
