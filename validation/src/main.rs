@@ -1,0 +1,209 @@
+//! `tabor`: pull-off forces of elastic membranes on a rigid sphere.
+//!
+//! With no arguments it runs the built-in graphene example. See the README
+//! for the commands.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand};
+use tabor_models::tabor::{Dimensionless, SiInput};
+use tabor_validation::run::{self, Input, JobError};
+
+#[derive(Parser)]
+#[command(
+    name = "tabor",
+    version,
+    about = "Pull-off of elastic membranes from a rigid sphere (generalized Tabor parameter)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Pull-off force F_c for one parameter set.
+    Pulloff {
+        #[command(flatten)]
+        params: Params,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The whole force-displacement branch F(H) with stability flags.
+    Curve {
+        #[command(flatten)]
+        params: Params,
+        /// Largest H (default: a little past pull-off).
+        #[arg(long)]
+        h_max: Option<f64>,
+        /// CSV output (columns H,F,stable).
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+/// Dimensionless (`--lambda-e … --rf-bar …`) or SI (`--et … --gamma … --rs … --rf … --z0 …`) input.
+#[derive(Args, Clone)]
+struct Params {
+    /// λ_E (4.15), dimensionless input.
+    #[arg(long)]
+    lambda_e: Option<f64>,
+    /// λ_T (4.16); omitted: no pretension.
+    #[arg(long)]
+    lambda_t: Option<f64>,
+    /// λ_p (4.17); omitted: no pressure.
+    #[arg(long)]
+    lambda_p: Option<f64>,
+    /// 𝓡_f = R_f/√(z0 R_s).
+    #[arg(long)]
+    rf_bar: Option<f64>,
+    /// In-plane stiffness Et, N/m.
+    #[arg(long)]
+    et: Option<f64>,
+    /// Adhesion energy γ, J/m².
+    #[arg(long)]
+    gamma: Option<f64>,
+    /// Sphere radius, m.
+    #[arg(long)]
+    rs: Option<f64>,
+    /// Membrane (hole) radius, m.
+    #[arg(long)]
+    rf: Option<f64>,
+    /// LJ equilibrium spacing z0, m.
+    #[arg(long)]
+    z0: Option<f64>,
+    /// Pretension, N/m.
+    #[arg(long, default_value_t = 0.0)]
+    t_pre: f64,
+    /// Pressure, Pa.
+    #[arg(long, default_value_t = 0.0)]
+    p: f64,
+    /// Poisson ratio (graphene: 0.165).
+    #[arg(long, default_value_t = 0.165)]
+    nu: f64,
+}
+
+impl Params {
+    fn input(&self) -> Result<Input, JobError> {
+        if let Some(lambda_e) = self.lambda_e {
+            let rf_bar = self
+                .rf_bar
+                .ok_or_else(|| JobError::Input("--rf-bar is required with --lambda-e".into()))?;
+            return Input::from_dimensionless(Dimensionless {
+                lambda_e,
+                lambda_t: self.lambda_t.unwrap_or(f64::INFINITY),
+                lambda_p: self.lambda_p.unwrap_or(f64::INFINITY),
+                rf_bar,
+                nu: self.nu,
+            });
+        }
+        let need = |v: Option<f64>, name: &str| {
+            v.ok_or_else(|| {
+                JobError::Input(format!(
+                    "--{name} is required (or give --lambda-e and --rf-bar)"
+                ))
+            })
+        };
+        Input::from_si(SiInput {
+            et: need(self.et, "et")?,
+            gamma: need(self.gamma, "gamma")?,
+            rs: need(self.rs, "rs")?,
+            rf: need(self.rf, "rf")?,
+            z0: need(self.z0, "z0")?,
+            t_pre: self.t_pre,
+            p: self.p,
+            nu: self.nu,
+        })
+    }
+}
+
+fn default_run() -> Result<(), JobError> {
+    let si = run::graphene_example();
+    let input = Input::from_si(si)?;
+    println!("tabor: graphene (Et = 340 N/m, nu = 0.165) over a 2 um-radius hole, 400 nm sphere, z0 = 1 nm, gamma = 0.2125 J/m2");
+    let (report, _) = run::pull_off(&input)?;
+    let show = |v: Option<f64>| v.map_or("inf".to_string(), |v| format!("{v:.6}"));
+    println!();
+    println!("  Tabor parameter lambda     {:>14.6}", report.lambda);
+    println!("  lambda_E                   {:>14.6}", report.lambda_e);
+    println!("  lambda_T                   {:>14}", show(report.lambda_t));
+    println!("  lambda_p                   {:>14}", show(report.lambda_p));
+    println!("  regime                     {:>14}", report.regime);
+    println!(
+        "  F_c / (pi gamma R_s)       {:>14.8} +- {:.1e}",
+        report.f_c, report.f_c_error
+    );
+    println!(
+        "  pull-off force             {:>11.3} nN",
+        report.pull_off_force_n.unwrap_or(f64::NAN) * 1e9
+    );
+    println!(
+        "  displacement at pull-off   {:>11.3} nm",
+        report.pull_off_displacement_m.unwrap_or(f64::NAN) * 1e9
+    );
+    println!("  mesh points                {:>14}", report.mesh_points);
+    let dir = PathBuf::from("tabor-out");
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| JobError::Output(format!("{}: {e}", dir.display())))?;
+    let points = run::curve(&input, Some(1.3 * report.h_c + 5.0))?;
+    let csv = dir.join("graphene_force_displacement.csv");
+    let svg = dir.join("graphene_force_displacement.svg");
+    run::write_curve_csv(&csv, &points)?;
+    run::write_curve_svg(
+        &svg,
+        "Graphene, lambda_E = 10: retraction",
+        "H = delta/z0 - 1 (nm)",
+        si.z0 / 1e-9,
+        &points,
+    )?;
+    println!();
+    println!("wrote {} and {}", csv.display(), svg.display());
+    Ok(())
+}
+
+fn execute(cli: Cli) -> Result<(), JobError> {
+    match cli.command {
+        None => default_run(),
+        Some(Command::Pulloff { params, json }) => {
+            let (report, _) = run::pull_off(&params.input()?)?;
+            if json {
+                println!(
+                    "{}",
+                    serde_json::to_string(&report).map_err(|e| JobError::Output(e.to_string()))?
+                );
+            } else {
+                println!(
+                    "F_c = {:.9} +- {:.1e} (lambda = {:.6}, {}), H_c = {:.4}",
+                    report.f_c, report.f_c_error, report.lambda, report.regime, report.h_c
+                );
+            }
+            Ok(())
+        }
+        Some(Command::Curve { params, h_max, out }) => {
+            let points = run::curve(&params.input()?, h_max)?;
+            run::write_curve_csv(&out, &points)?;
+            println!("wrote {} ({} points)", out.display(), points.len());
+            Ok(())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    match execute(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(e.exit_code() as u8)
+        }
+    }
+}

@@ -1,0 +1,111 @@
+//! SVG line plots (plotters), for curves people would rather look at than read.
+
+use std::path::Path;
+
+use plotters::prelude::*;
+
+/// One curve of a plot.
+pub struct Series<'a> {
+    /// Legend label.
+    pub label: String,
+    /// Points.
+    pub points: &'a [(f64, f64)],
+    /// Draw as markers instead of a line.
+    pub markers: bool,
+}
+
+/// Write an SVG line plot with optional log x axis and dashed reference levels.
+///
+/// # Errors
+/// Drawing or I/O errors as text.
+pub fn line_plot(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+    levels: &[(f64, &str)],
+) -> Result<(), String> {
+    let all = series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .filter(|p| p.0.is_finite() && p.1.is_finite());
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for &(x, y) in all {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    for &(l, _) in levels {
+        y0 = y0.min(l);
+        y1 = y1.max(l);
+    }
+    if !(x0 < x1) || !(y0 <= y1) {
+        return Err(format!("{title}: nothing to plot"));
+    }
+    let pad = 0.05 * (y1 - y0).max(1e-12);
+    let root = SVGBackend::new(path, (800, 560)).into_drawing_area();
+    let err = |e: DrawingAreaErrorKind<std::io::Error>| format!("{}: {e}", path.display());
+    root.fill(&WHITE).map_err(err)?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 22))
+        .margin(16)
+        .x_label_area_size(44)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_label)
+        .y_desc(y_label)
+        .draw()
+        .map_err(err)?;
+    for &(level, label) in levels {
+        let style = ShapeStyle::from(&BLACK.mix(0.5)).stroke_width(1);
+        let dashes = (0..60).map(|i| {
+            let a = x0 + (x1 - x0) * i as f64 / 60.0;
+            let b = x0 + (x1 - x0) * (i as f64 + 0.5) / 60.0;
+            PathElement::new(vec![(a, level), (b, level)], style)
+        });
+        chart
+            .draw_series(dashes)
+            .map_err(err)?
+            .label(label.to_string())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+    }
+    for (i, s) in series.iter().enumerate() {
+        let color = Palette99::pick(i).to_rgba();
+        if s.markers {
+            chart
+                .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                .map_err(err)?
+                .label(s.label.clone())
+                .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
+        } else {
+            chart
+                .draw_series(LineSeries::new(
+                    s.points.iter().copied(),
+                    color.stroke_width(2),
+                ))
+                .map_err(err)?
+                .label(s.label.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()
+        .map_err(err)?;
+    root.present().map_err(err)?;
+    Ok(())
+}

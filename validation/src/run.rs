@@ -1,0 +1,275 @@
+//! The jobs behind the CLI, as a library so that tests call them directly.
+
+use std::io::Write;
+use std::path::Path;
+
+use tabor_framework::prelude::*;
+use tabor_models::error::ModelError;
+use tabor_models::micro::{MicroProblem, PullOff, DEFAULT_SPACING};
+use tabor_models::tabor::{Dimensionless, Regime, SiInput};
+use tabor_models::traction::Lj39;
+
+use crate::plot::{line_plot, Series};
+
+/// What went wrong, split by exit code: bad input (2) or a failed solve (1).
+#[derive(Debug, thiserror::Error)]
+pub enum JobError {
+    /// Bad input.
+    #[error("{0}")]
+    Input(String),
+    /// The solver failed.
+    #[error("{0}")]
+    Solver(String),
+    /// Output could not be written.
+    #[error("{0}")]
+    Output(String),
+}
+
+impl JobError {
+    /// Process exit code.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Self::Input(_) => 2,
+            Self::Solver(_) | Self::Output(_) => 1,
+        }
+    }
+}
+
+impl From<ModelError> for JobError {
+    fn from(e: ModelError) -> Self {
+        match e {
+            ModelError::Parameter(p) => Self::Input(p.to_string()),
+            other => Self::Solver(other.to_string()),
+        }
+    }
+}
+
+/// The input of a pull-off job: dimensionless, optionally with the SI
+/// quantities it came from.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct Input {
+    /// Dimensionless parameters.
+    pub dimensionless: Dimensionless,
+    /// SI input, if given.
+    pub si: Option<SiInput>,
+}
+
+/// The built-in example: monolayer graphene over a 2 µm-radius hole, probed
+/// by a 400 nm sphere, with the γ of the paper's Fig 5 middle case (λ_E = 10).
+pub fn graphene_example() -> SiInput {
+    SiInput {
+        et: 340.0,
+        gamma: 0.2125,
+        rs: 400e-9,
+        rf: 2000e-9,
+        z0: 1e-9,
+        t_pre: 0.0,
+        p: 0.0,
+        nu: 0.165,
+    }
+}
+
+impl Input {
+    /// From SI quantities.
+    ///
+    /// # Errors
+    /// [`JobError::Input`] naming the parameter out of range.
+    pub fn from_si(si: SiInput) -> Result<Self, JobError> {
+        let dimensionless = si
+            .to_dimensionless()
+            .map_err(|e| JobError::Input(e.to_string()))?;
+        Ok(Self {
+            dimensionless,
+            si: Some(si),
+        })
+    }
+
+    /// From dimensionless quantities.
+    ///
+    /// # Errors
+    /// [`JobError::Input`] naming the parameter out of range.
+    pub fn from_dimensionless(d: Dimensionless) -> Result<Self, JobError> {
+        d.validate().map_err(|e| JobError::Input(e.to_string()))?;
+        Ok(Self {
+            dimensionless: d,
+            si: None,
+        })
+    }
+
+    fn problem(&self) -> Result<MicroProblem<Lj39>, JobError> {
+        Ok(MicroProblem::rescaled(
+            Lj39,
+            &self.dimensionless,
+            DEFAULT_SPACING,
+            Scheme::Collocation,
+        )?)
+    }
+}
+
+/// A pull-off result with the Tabor parameters and SI conversions.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct PullOffReport {
+    /// Combined λ (4.18).
+    pub lambda: f64,
+    /// λ_E.
+    #[serde(rename = "lambda_E")]
+    pub lambda_e: f64,
+    /// λ_T (null when infinite).
+    #[serde(rename = "lambda_T")]
+    pub lambda_t: Option<f64>,
+    /// λ_p (null when infinite).
+    #[serde(rename = "lambda_p")]
+    pub lambda_p: Option<f64>,
+    /// Regime label.
+    pub regime: &'static str,
+    /// F_c in units of πγR_s.
+    #[serde(rename = "F_c")]
+    pub f_c: f64,
+    /// Error estimate of F_c.
+    #[serde(rename = "F_c_error")]
+    pub f_c_error: f64,
+    /// The authors' displacement at pull-off, H = Δ − 1 − W_c.
+    #[serde(rename = "H_c")]
+    pub h_c: f64,
+    /// Δ = δ/z0 at pull-off.
+    #[serde(rename = "Delta_c")]
+    pub delta_c: f64,
+    /// Mesh nodes used (refined mesh).
+    pub mesh_points: usize,
+    /// Pull-off force in N (SI input only).
+    pub pull_off_force_n: Option<f64>,
+    /// Displacement at pull-off in m (SI input only).
+    pub pull_off_displacement_m: Option<f64>,
+    /// Wall time in seconds.
+    pub seconds: f64,
+}
+
+fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
+
+/// Compute the pull-off force.
+///
+/// # Errors
+/// [`JobError`] for bad input or a failed solve.
+pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), JobError> {
+    let started = std::time::Instant::now();
+    let d = input.dimensionless;
+    let result = input.problem()?.pull_off(&mut ())?;
+    let (force, disp) = match input.si {
+        Some(si) => (
+            Some(result.f_c * std::f64::consts::PI * si.gamma * si.rs),
+            Some(result.delta_c * si.z0),
+        ),
+        None => (None, None),
+    };
+    let report = PullOffReport {
+        lambda: d.lambda(),
+        lambda_e: d.lambda_e,
+        lambda_t: finite(d.lambda_t),
+        lambda_p: finite(d.lambda_p),
+        regime: Regime::of(d.lambda()).label(),
+        f_c: result.f_c,
+        f_c_error: result.f_c_error,
+        h_c: result.h_c,
+        delta_c: result.delta_c,
+        mesh_points: result.mesh_points,
+        pull_off_force_n: force,
+        pull_off_displacement_m: disp,
+        seconds: started.elapsed().as_secs_f64(),
+    };
+    Ok((report, result))
+}
+
+/// One point of a force–displacement curve.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct CurvePoint {
+    /// The authors' displacement H = Δ − 1 − W_c.
+    #[serde(rename = "H")]
+    pub h: f64,
+    /// Force in units of πγR_s.
+    #[serde(rename = "F")]
+    pub f: f64,
+    /// Stable under displacement control.
+    pub stable: bool,
+}
+
+/// The whole retraction branch F(H), through jump-out and jump-in, up to
+/// `h_max` (default: past the pull-off, see [`MicroProblem::retraction`]).
+///
+/// # Errors
+/// [`JobError`] for bad input or a failed continuation.
+pub fn curve(input: &Input, h_max: Option<f64>) -> Result<Vec<CurvePoint>, JobError> {
+    let problem = input.problem()?;
+    let w_c = problem.bulge_height()?;
+    let retraction = problem.retraction(h_max.map(|h| h + 1.0 + w_c), false, &mut ())?;
+    Ok(retraction
+        .branch
+        .points
+        .iter()
+        .map(|p| CurvePoint {
+            h: p.parameter - 1.0 - w_c,
+            f: p.outputs[0],
+            stable: p.stable.unwrap_or(true),
+        })
+        .collect())
+}
+
+/// Write a curve as CSV (`H,F,stable`).
+///
+/// # Errors
+/// [`JobError::Output`].
+pub fn write_curve_csv(path: &Path, points: &[CurvePoint]) -> Result<(), JobError> {
+    let out = |e: std::io::Error| JobError::Output(format!("{}: {e}", path.display()));
+    let mut file = std::io::BufWriter::new(std::fs::File::create(path).map_err(out)?);
+    writeln!(file, "H,F,stable").map_err(out)?;
+    for p in points {
+        writeln!(file, "{:.12e},{:.12e},{}", p.h, p.f, u8::from(p.stable)).map_err(out)?;
+    }
+    Ok(())
+}
+
+/// Write a curve as SVG: stable parts and unstable parts as separate series,
+/// with the Bradley (2) and JKR-type (1) limits as dashed lines.
+///
+/// # Errors
+/// [`JobError::Output`].
+pub fn write_curve_svg(
+    path: &Path,
+    title: &str,
+    x_label: &str,
+    x_scale: f64,
+    points: &[CurvePoint],
+) -> Result<(), JobError> {
+    let stable: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|p| p.stable)
+        .map(|p| (p.h * x_scale, p.f))
+        .collect();
+    let unstable: Vec<(f64, f64)> = points
+        .iter()
+        .filter(|p| !p.stable)
+        .map(|p| (p.h * x_scale, p.f))
+        .collect();
+    let mut series = vec![Series {
+        label: "stable".into(),
+        points: &stable,
+        markers: false,
+    }];
+    if !unstable.is_empty() {
+        series.push(Series {
+            label: "unstable (between jump-out and jump-in)".into(),
+            points: &unstable,
+            markers: true,
+        });
+    }
+    line_plot(
+        path,
+        title,
+        x_label,
+        "F / (pi gamma R_s)",
+        &series,
+        &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],
+    )
+    .map_err(JobError::Output)
+}
