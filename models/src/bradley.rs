@@ -90,9 +90,12 @@ mod tests {
 
     #[test]
     fn rigid_limit_is_two_at_unit_gap() {
-        // Closed form (8/3)Δ⁻² − (2/3)Δ⁻⁸ for 𝓡_f → ∞; at 𝓡_f = 100 the edge term is ~1e-8.
+        // Closed form (8/3)Δ⁻² − (2/3)Δ⁻⁸ for 𝓡_f → ∞; at 𝓡_f = 100 the edge
+        // term 2U(1 + 𝓡_f²/2) ≈ 1.07e-7 lowers the maximum slightly.
         let (fc, dc) = rigid_pull_off(&Lj39, 100.0);
-        assert!((fc - 2.0).abs() < 1e-7, "{fc}");
+        let expected = 2.0 * (1.0 - Lj39.potential(1.0 + 5000.0));
+        assert!((fc - expected).abs() < 1e-12, "{fc} vs {expected}");
+        assert!((fc - 2.0).abs() < 2e-7);
         assert!((dc - 1.0).abs() < 1e-6, "{dc}");
         let d: f64 = 1.7;
         let closed = 8.0 / 3.0 * d.powi(-2) - 2.0 / 3.0 * d.powi(-8);

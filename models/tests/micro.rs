@@ -1,0 +1,119 @@
+//! The micro model: pull-off against the independently converged value,
+//! five-parameter vs rescaled form, Jacobians vs finite differences.
+
+use tabor_framework::prelude::*;
+use tabor_framework::testing::check_jacobian;
+use tabor_models::micro::{param, MicroProblem};
+use tabor_models::tabor::Dimensionless;
+use tabor_models::traction::{Lj39, Morse};
+
+fn dimensionless(lambda_e: f64, rf_bar: f64) -> Dimensionless {
+    Dimensionless {
+        lambda_e,
+        lambda_t: f64::INFINITY,
+        lambda_p: f64::INFINITY,
+        rf_bar,
+        nu: 0.165,
+    }
+}
+
+#[test]
+fn pull_off_at_lambda_e_1_matches_converged_reference() {
+    // Reference: two independent solvers (Richardson FD, AUTO-07p) agree to
+    // ~1e-9 on F_c = 1.3008954 (shared/reference/README.md, 8 digits quoted).
+    const CONVERGED: f64 = 1.3008954;
+    const QUOTED: f64 = 5e-8; // half a unit in the last quoted digit
+    let problem =
+        MicroProblem::rescaled(Lj39, &dimensionless(1.0, 100.0), 0.05, Scheme::Collocation)
+            .unwrap();
+    let pull_off = problem.pull_off(&mut ()).unwrap();
+    assert!(
+        (pull_off.f_c - CONVERGED).abs() < QUOTED + 2e-8,
+        "F_c = {}",
+        pull_off.f_c
+    );
+    assert!(
+        pull_off.f_c_error < 1e-6 * pull_off.f_c,
+        "error estimate {}",
+        pull_off.f_c_error
+    );
+    // The authors' H_c on their 0.01 grid is 33.27.
+    assert!(
+        (pull_off.h_c - 33.27).abs() < 0.01,
+        "H_c = {}",
+        pull_off.h_c
+    );
+    // Far fewer points than the authors' uniform n = 6000.
+    assert!(pull_off.mesh_points < 2000);
+}
+
+#[test]
+fn five_parameter_and_rescaled_forms_give_the_same_force() {
+    // λ_E = √Γ 𝓡_s² = 0.5 with 𝓡_s = 20 ⇒ Γ = 0.25/𝓡_s⁴; T_pre = 0.01 ⇒ T_ψ = 𝒯 𝓡_s².
+    let (rs, rf, t_pre) = (20.0_f64, 30.0, 1e-3);
+    let gamma = 0.25 / rs.powi(4);
+    let five = MicroProblem::five_parameter(
+        Lj39,
+        gamma,
+        rs,
+        rf,
+        0.0,
+        t_pre,
+        0.165,
+        0.1,
+        Scheme::Collocation,
+    )
+    .unwrap();
+    let d = Dimensionless {
+        lambda_e: 0.5,
+        lambda_t: gamma * rs * rs / t_pre,
+        lambda_p: f64::INFINITY,
+        rf_bar: rf,
+        nu: 0.165,
+    };
+    let rescaled = MicroProblem::rescaled(Lj39, &d, 0.1, Scheme::Collocation).unwrap();
+    for delta in [0.9, 1.4] {
+        let f5 = five.attached(delta).unwrap().output("force").unwrap();
+        let fr = rescaled.attached(delta).unwrap().output("force").unwrap();
+        assert!(
+            (f5 - fr).abs() < 1e-9 * fr.abs().max(1.0),
+            "delta {delta}: {f5} vs {fr}"
+        );
+    }
+}
+
+#[test]
+fn jacobian_matches_finite_differences_for_every_law() {
+    fn check<L: tabor_models::traction::TractionLaw>(law: L) {
+        let mut problem =
+            MicroProblem::rescaled(law, &dimensionless(2.0, 10.0), 1.0, Scheme::Collocation)
+                .unwrap()
+                .problem;
+        problem.set("pretension", 0.3).unwrap();
+        problem.free("delta").unwrap();
+        problem.prescribe("force", 1.0).unwrap();
+        let active = problem.free_parameters().to_vec();
+        let system = problem.discretised(&active);
+        let nodes = problem.mesh.nodes().to_vec();
+        let m = problem.model().states();
+        let mut u = Vec::new();
+        for (i, &r) in nodes.iter().enumerate() {
+            let w = 0.2 * (1.0 - (r / 10.0).powi(2)) + 0.01 * (i % 3) as f64;
+            u.extend_from_slice(&[
+                w,
+                -0.04 * r / 10.0,
+                0.5 + 0.01 * r,
+                -0.002,
+                0.1 * r,
+                0.05 * r,
+            ]);
+        }
+        assert_eq!(u.len(), nodes.len() * m);
+        u.push(1.3);
+        let err = check_jacobian(&system, &u);
+        assert!(err < 1e-6, "{err:e}");
+        let _ = param::DELTA;
+    }
+    check(Lj39);
+    check(Morse::new(0.7).unwrap());
+}
