@@ -24,6 +24,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Pull-off force F_c for one parameter set.
+    #[command(allow_negative_numbers = true)]
     Pulloff {
         #[command(flatten)]
         params: Params,
@@ -32,6 +33,7 @@ enum Command {
         json: bool,
     },
     /// The whole force-displacement branch F(H) with stability flags.
+    #[command(allow_negative_numbers = true)]
     Curve {
         #[command(flatten)]
         params: Params,

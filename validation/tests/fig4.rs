@@ -1,0 +1,81 @@
+//! Fast subset of the reproduction: Fig 4a pull-off forces and the Fig 4b
+//! jump-out against the authors' published data.
+//!
+//! Tolerances (shared/reference/README.md, "How accurate the authors'
+//! numbers are"): their F_c sit 1e-6 to 4e-4 (relative) from converged
+//! values. We allow 5e-4 on F_c.
+
+use tabor_framework::prelude::*;
+use tabor_models::micro::MicroProblem;
+use tabor_models::tabor::Dimensionless;
+use tabor_models::traction::Lj39;
+use tabor_validation::reference::Table;
+
+const FC_RTOL: f64 = 5e-4;
+
+fn problem(lambda_e: f64, rf_bar: f64) -> MicroProblem<Lj39> {
+    let d = Dimensionless {
+        lambda_e,
+        lambda_t: f64::INFINITY,
+        lambda_p: f64::INFINITY,
+        rf_bar,
+        nu: 0.165,
+    };
+    MicroProblem::rescaled(Lj39, &d, 0.05, Scheme::Collocation).unwrap()
+}
+
+#[test]
+fn fig4a_pull_off_forces() {
+    let table = Table::read("fig4a_Fc_vs_lambdaE_Rf_100_Rs_20.csv").unwrap();
+    let (le, fc) = (
+        table.column("lambda_E").unwrap(),
+        table.column("F_c").unwrap(),
+    );
+    for target in [0.01, 0.1, 1.0] {
+        let i = le
+            .iter()
+            .position(|v| (v / target - 1.0).abs() < 1e-6)
+            .unwrap();
+        let ours = problem(target, 100.0).pull_off(&mut ()).unwrap().f_c;
+        let rel = (ours - fc[i]).abs() / fc[i];
+        eprintln!(
+            "lambda_E = {target}: ours {ours:.7}, authors {:.7}, rel {rel:.1e}",
+            fc[i]
+        );
+        assert!(rel < FC_RTOL, "lambda_E = {target}: {ours} vs {}", fc[i]);
+    }
+}
+
+#[test]
+fn fig4b_jump_out_lambda_e_0_1() {
+    // The authors' retraction jumps out between H = 8.09 and 8.10 (their
+    // 0.01 grid). Our jump-out is the located fold of the branch in Δ.
+    // (Their F(H) away from the peak sits 1e-4 to 2.7e-3 above ours; see the
+    // issue notes. At the peak the two agree to 3e-5, see fig4a.)
+    let table = Table::read("fig4b_FH_lambdaE_0.1_Rf_100.csv").unwrap();
+    let (h, f) = (
+        table.column("H").unwrap(),
+        table.column("F_retract").unwrap(),
+    );
+    let jump = (1..h.len())
+        .find(|&k| f[k] < f[k - 1] - 0.1)
+        .expect("authors' jump-out");
+    let retraction = problem(0.1, 100.0)
+        .retraction(Some(9.5), true, &mut ())
+        .unwrap();
+    let fold = retraction
+        .branch
+        .specials_of(&SpecialKind::Fold)
+        .next()
+        .expect("jump-out fold");
+    let h_fold = fold.parameter - 1.0;
+    eprintln!(
+        "jump-out: ours H = {h_fold:.5}, authors between {} and {}",
+        h[jump - 1],
+        h[jump]
+    );
+    assert!(
+        h_fold > h[jump - 1] - 0.02 && h_fold < h[jump] + 0.01,
+        "H_fold = {h_fold}"
+    );
+}
