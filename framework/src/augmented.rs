@@ -78,9 +78,7 @@ impl<M: Model> Model for Augmented<M> {
         let nb = self.inner.boundary_conditions();
         let ni = self.inner.integrals();
         self.inner.boundary(&ya[..m], &yb[..m], p, &mut r[..nb]);
-        for j in 0..ni {
-            r[nb + j] = ya[m + j];
-        }
+        r[nb..nb + ni].copy_from_slice(&ya[m..m + ni]);
         if !self.prescribed.is_empty() {
             let o = self.inner_outputs(ya, yb, p);
             let first_target = self.inner_parameters();

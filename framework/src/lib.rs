@@ -21,6 +21,11 @@
 //! assert!((solution.output("slope_a").unwrap() - Bratu::exact_slope(1.0, false)).abs() < 1e-6);
 //! ```
 #![warn(missing_docs)]
+// A failed continuation returns the branch computed so far by value, by design.
+#![allow(clippy::result_large_err)]
+// Numerical kernels index several arrays with one loop variable; iterator
+// chains would hide the stencil.
+#![allow(clippy::needless_range_loop)]
 
 pub mod augmented;
 pub mod continuation;

@@ -80,7 +80,7 @@ impl Mesh {
         focus: f64,
         ratio: f64,
     ) -> Result<Self, MeshError> {
-        if !(ratio > 0.0 && ratio <= 1.0) || !(focus >= a && focus <= b) {
+        if !(ratio > 0.0 && ratio <= 1.0 && focus >= a && focus <= b) {
             return Err(MeshError::Grading { focus, ratio });
         }
         // Density ρ(t) = ratio + (1 − ratio)·tanh-like bump away from focus,

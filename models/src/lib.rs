@@ -12,6 +12,9 @@
 //!
 //! No model writes a Jacobian: the framework differentiates them with dual numbers.
 #![warn(missing_docs)]
+// Numerical kernels index several arrays with one loop variable; iterator
+// chains would hide the stencil.
+#![allow(clippy::needless_range_loop)]
 
 pub mod bradley;
 pub mod error;

@@ -66,7 +66,7 @@ fn check_lambda(name: &str, value: f64, allow_infinite: bool) -> Result<f64, Par
     if allow_infinite && value == f64::INFINITY {
         return Ok(value);
     }
-    if value.is_nan() || value < LAMBDA_MIN || value > LAMBDA_MAX {
+    if !(LAMBDA_MIN..=LAMBDA_MAX).contains(&value) {
         let range = if allow_infinite {
             format!("[{LAMBDA_MIN:e}, {LAMBDA_MAX:e}] or inf")
         } else {

@@ -4,6 +4,9 @@
 //! authors' data: [`run`] holds the jobs the CLI calls (also used by the
 //! tests), [`reference`] reads the published CSVs, [`plot`] writes SVGs.
 #![warn(missing_docs)]
+// Numerical kernels index several arrays with one loop variable; iterator
+// chains would hide the stencil.
+#![allow(clippy::needless_range_loop)]
 
 pub mod plot;
 pub mod reference;

@@ -46,7 +46,7 @@ pub fn line_plot(
         y0 = y0.min(l);
         y1 = y1.max(l);
     }
-    if !(x0 < x1) || !(y0 <= y1) {
+    if x0 >= x1 || y0 > y1 || x0.is_nan() || y0.is_nan() {
         return Err(format!("{title}: nothing to plot"));
     }
     let pad = 0.05 * (y1 - y0).max(1e-12);

@@ -153,7 +153,7 @@ impl ContinuationOptions {
             (
                 "step.max_angle",
                 s.max_angle,
-                s.max_angle > 0.0 && s.max_angle < 1.5707963,
+                s.max_angle > 0.0 && s.max_angle < std::f64::consts::FRAC_PI_2,
                 "(0, pi/2)",
             ),
             (

@@ -18,7 +18,7 @@ pub const DEFAULT_SPACING: f64 = 0.05;
 /// # Errors
 /// [`MeshError`] for non-positive or non-finite input.
 pub fn micro_mesh(rf: f64, lambda: f64, h: f64) -> Result<Mesh, MeshError> {
-    if !(rf > 0.0 && h > 0.0 && lambda > 0.0) || !rf.is_finite() || !lambda.is_finite() {
+    if !(rf > 0.0 && h > 0.0 && lambda > 0.0 && rf.is_finite() && lambda.is_finite()) {
         return Err(MeshError::Grading {
             focus: rf,
             ratio: h,

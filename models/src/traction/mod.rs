@@ -32,7 +32,7 @@ pub trait TractionLaw: Clone + std::fmt::Debug + Send + Sync {
 pub(crate) mod checks {
     //! Shared checks every law must pass.
     use super::TractionLaw;
-    use num_dual::{Dual64, DualNum};
+    use num_dual::Dual64;
 
     /// `t = −dU/dG` (by a dual number), `t(1) = 0`, `U(1) = 1`, and `∫₁^∞ t = 1` by quadrature.
     pub fn law_is_consistent<L: TractionLaw>(law: &L) {
