@@ -159,6 +159,14 @@ pub fn solve<S: NonlinearSystem>(
         damping = (damping * 2.0).min(1.0);
         loop {
             if damping < options.min_damping {
+                // No damped step reduces the (scaled) correction: either the
+                // iterate is already a solution to rounding level (the residual
+                // test passes; the step norm is then rounding noise of an
+                // ill-conditioned solve) or Newton has truly failed.
+                if res_norm <= options.residual_tolerance {
+                    report.last_iterate = u;
+                    return Ok(report);
+                }
                 return fail(report, u, NewtonFailure::DampingUnderflow);
             }
             trial

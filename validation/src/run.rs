@@ -136,6 +136,8 @@ pub struct PullOffReport {
     pub delta_c: f64,
     /// Mesh nodes used (refined mesh).
     pub mesh_points: usize,
+    /// Steps of the retraction branch.
+    pub branch_steps: usize,
     /// Pull-off force in N (SI input only).
     pub pull_off_force_n: Option<f64>,
     /// Displacement at pull-off in m (SI input only).
@@ -174,6 +176,7 @@ pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), JobError> {
         h_c: result.h_c,
         delta_c: result.delta_c,
         mesh_points: result.mesh_points,
+        branch_steps: result.branch_steps,
         pull_off_force_n: force,
         pull_off_displacement_m: disp,
         seconds: started.elapsed().as_secs_f64(),

@@ -13,7 +13,7 @@
 //! branch shows several located maxima, the largest is taken.
 
 use tabor_framework::continuation::fold::{relocate, LocatedFold};
-use tabor_framework::continuation::{Bounds, ContinuationError, Location, StepControl};
+use tabor_framework::continuation::{Bounds, ContinuationError, Direction, Location, StepControl};
 use tabor_framework::prelude::*;
 
 use super::mesh::micro_mesh;
@@ -181,9 +181,16 @@ impl<L: TractionLaw> MicroProblem<L> {
         solve_from_flat(&mut problem, &self.newton)
     }
 
-    /// Retract from `H = −0.2` up to `Δ = delta_max`, or (with
-    /// `stop_after_pull_off`) until the force has passed its maximum and
-    /// either dropped below 90 % of it or the branch turned back (jump-out).
+    /// The force–displacement branch through the pull-off: retraction from
+    /// `H = −0.2` up to `Δ = delta_max`, or (with `stop_after_pull_off`) until
+    /// the force has passed its maximum on a stable segment and dropped below
+    /// 90 % of it or the branch has folded (jump-out).
+    ///
+    /// When the pressed-in attached state cannot be reached by the tension
+    /// homotopy (strong adhesion: the path folds), the branch is traced the
+    /// other way, as the authors' approach: from the weakly loaded membrane at
+    /// `Δ = W_c + 10λ + 40`, down through jump-in and jump-out onto the
+    /// attached branch; points then come in order of decreasing `Δ`.
     ///
     /// # Errors
     /// [`ModelError`] with the branch so far if the continuation fails.
@@ -194,39 +201,48 @@ impl<L: TractionLaw> MicroProblem<L> {
         observer: &mut O,
     ) -> Result<Retraction, ModelError> {
         let w_c = self.bulge_height()?;
-        let start = self.attached(w_c + START_OFFSET)?;
-        let limit = delta_max.unwrap_or(w_c + 40.0 * self.lambda + 60.0);
+        let near = w_c + START_OFFSET;
+        let far = w_c + 10.0 * self.lambda + 40.0;
+        let (start, direction, bounds) = match self.attached(near) {
+            Ok(start) => (
+                start,
+                Direction::Increasing,
+                Bounds {
+                    parameter_max: delta_max.unwrap_or(w_c + 40.0 * self.lambda + 60.0),
+                    ..Default::default()
+                },
+            ),
+            Err(_) => (
+                self.attached(delta_max.unwrap_or(far).max(far))?,
+                Direction::Decreasing,
+                Bounds {
+                    parameter_min: near,
+                    ..Default::default()
+                },
+            ),
+        };
         let options = ContinuationOptions {
             step: StepControl {
                 initial: 0.05,
-                max: 2.0 + 0.05 * self.lambda,
-                max_output_change: 0.1,
+                max: 1.0 + 0.5 * self.lambda,
+                max_angle: 0.8,
+                target_iterations: 5,
+                max_output_change: 0.3,
                 ..Default::default()
             },
-            bounds: Bounds {
-                parameter_max: limit,
-                ..Default::default()
-            },
+            bounds,
+            direction,
             extrema: vec!["force".into()],
             start_stable: Some(true),
             max_steps: 5000,
             newton: self.newton.clone(),
             ..Default::default()
         };
-        let mut peak = f64::NEG_INFINITY;
-        let mut stopper = tabor_framework::observe::OnPoint(|point: &BranchPoint, _: &Solution| {
-            let force = point.outputs[0];
-            peak = peak.max(force);
-            let passed = force < peak;
-            if stop_after_pull_off
-                && passed
-                && (force < 0.9 * peak || point.tangent_parameter < 0.0)
-            {
-                Flow::Stop
-            } else {
-                Flow::Continue
-            }
-        });
+        let mut stopper = PullOffStop {
+            enabled: stop_after_pull_off,
+            peak: None,
+            folded_after_peak: false,
+        };
         let mut both = (&mut stopper, observer);
         let branch = Palc
             .run(&self.problem, &start, "delta", &options, &mut both)
@@ -246,6 +262,7 @@ impl<L: TractionLaw> MicroProblem<L> {
             .specials
             .iter()
             .filter(|s| matches!(s.location, Location::Converged { .. }) && s.located.is_some())
+            .filter(|s| s.stable_before == Some(true))
             .filter(
                 |s| matches!(&s.kind, SpecialKind::OutputExtremum { output } if output == "force"),
             )
@@ -290,5 +307,42 @@ impl<L: TractionLaw> MicroProblem<L> {
         refined.free("delta")?;
         let target = refined.index("force")?;
         Ok(relocate(&refined, target, coarse, &self.newton)?)
+    }
+}
+
+/// Stops a branch once the pull-off is behind it: a force maximum located on
+/// a stable segment, then the force below 90 % of it or a fold.
+struct PullOffStop {
+    enabled: bool,
+    peak: Option<f64>,
+    folded_after_peak: bool,
+}
+
+impl Observer for PullOffStop {
+    fn on_point(&mut self, point: &BranchPoint, _: &Solution) -> Flow {
+        match self.peak {
+            Some(peak)
+                if self.enabled && (self.folded_after_peak || point.outputs[0] < 0.9 * peak) =>
+            {
+                Flow::Stop
+            }
+            _ => Flow::Continue,
+        }
+    }
+
+    fn on_special(&mut self, special: &SpecialPoint) {
+        match &special.kind {
+            SpecialKind::OutputExtremum { output }
+                if output == "force" && special.stable_before == Some(true) =>
+            {
+                self.peak = Some(
+                    self.peak
+                        .unwrap_or(f64::NEG_INFINITY)
+                        .max(special.outputs[0]),
+                );
+            }
+            SpecialKind::Fold if self.peak.is_some() => self.folded_after_peak = true,
+            _ => {}
+        }
     }
 }
