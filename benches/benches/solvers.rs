@@ -18,11 +18,17 @@ use tabor_models::traction::Lj39;
 /// The two-field membrane (W, Ψ as W, W', N, N' plus the force integral) at
 /// λ_E = 1 on a uniform mesh of `n` intervals, and a converged state.
 fn membrane(n: usize) -> (BvpProblem<Micro<Lj39>>, Vec<f64>) {
-    let model = Micro { law: Lj39, rf: 100.0, start: [1.0, 0.0, 0.0, 5.0, 0.165, 1.0, 1.0] };
+    let model = Micro {
+        law: Lj39,
+        rf: 100.0,
+        start: [1.0, 0.0, 0.0, 5.0, 0.165, 1.0, 1.0],
+    };
     let mesh = Mesh::uniform(0.0, 100.0, n).unwrap();
     let problem = BvpProblem::new(model, Scheme::Collocation, mesh).unwrap();
     let flat = |_r: f64| vec![0.0, 0.0, 1.0, 0.0];
-    let solution = problem.solve(&Guess::Function(&flat), &NewtonOptions::default()).unwrap();
+    let solution = problem
+        .solve(&Guess::Function(&flat), &NewtonOptions::default())
+        .unwrap();
     let _ = param::DELTA;
     (problem, solution.values)
 }
@@ -33,14 +39,25 @@ fn newton_pieces(c: &mut Criterion) {
         let system = problem.discretised(&[]);
         let mut r = vec![0.0; u.len()];
         let mut jac = system.new_jacobian();
-        c.bench_with_input(BenchmarkId::new("residual", n), &n, |b, _| b.iter(|| system.residual(black_box(&u), &mut r)));
-        c.bench_with_input(BenchmarkId::new("jacobian", n), &n, |b, _| b.iter(|| system.jacobian(black_box(&u), &mut jac)));
+        c.bench_with_input(BenchmarkId::new("residual", n), &n, |b, _| {
+            b.iter(|| system.residual(black_box(&u), &mut r))
+        });
+        c.bench_with_input(BenchmarkId::new("jacobian", n), &n, |b, _| {
+            b.iter(|| system.jacobian(black_box(&u), &mut jac))
+        });
         system.jacobian(&u, &mut jac);
         let mut banded = LinearSolver::new(LinearAlgebra::Auto);
         let mut sparse = LinearSolver::new(LinearAlgebra::Sparse);
-        c.bench_with_input(BenchmarkId::new("factor_banded", n), &n, |b, _| b.iter(|| banded.factor(&jac, |_| unreachable_location()).unwrap()));
-        c.bench_with_input(BenchmarkId::new("factor_sparse_faer", n), &n, |b, _| b.iter(|| sparse.factor(&jac, |_| unreachable_location()).unwrap()));
-        let options = NewtonOptions { max_iterations: 1, ..Default::default() };
+        c.bench_with_input(BenchmarkId::new("factor_banded", n), &n, |b, _| {
+            b.iter(|| banded.factor(&jac, |_| unreachable_location()).unwrap())
+        });
+        c.bench_with_input(BenchmarkId::new("factor_sparse_faer", n), &n, |b, _| {
+            b.iter(|| sparse.factor(&jac, |_| unreachable_location()).unwrap())
+        });
+        let options = NewtonOptions {
+            max_iterations: 1,
+            ..Default::default()
+        };
         let mut solver = LinearSolver::new(LinearAlgebra::Auto);
         c.bench_with_input(BenchmarkId::new("newton_step", n), &n, |b, _| {
             b.iter(|| {
@@ -51,7 +68,9 @@ fn newton_pieces(c: &mut Criterion) {
         let m = problem.model().states();
         let blocks = n + 1;
         let a = vec![0.1; blocks * m * m];
-        let b0: Vec<f64> = (0..blocks).flat_map(|_| (0..m * m).map(move |k| if k % (m + 1) == 0 { 4.0 } else { 0.1 })).collect();
+        let b0: Vec<f64> = (0..blocks)
+            .flat_map(|_| (0..m * m).map(move |k| if k % (m + 1) == 0 { 4.0 } else { 0.1 }))
+            .collect();
         let c0 = vec![0.1; blocks * m * m];
         let d0 = vec![1.0; blocks * m];
         c.bench_with_input(BenchmarkId::new("block_thomas", n), &n, |bench, _| {
@@ -65,7 +84,9 @@ fn newton_pieces(c: &mut Criterion) {
 }
 
 fn unreachable_location() -> tabor_framework::error::ColumnLocation {
-    tabor_framework::error::ColumnLocation::Parameter { name: String::new() }
+    tabor_framework::error::ColumnLocation::Parameter {
+        name: String::new(),
+    }
 }
 
 fn bratu_arclength(c: &mut Criterion) {
@@ -73,15 +94,29 @@ fn bratu_arclength(c: &mut Criterion) {
     let mesh = Mesh::uniform(0.0, 1.0, 2666).unwrap();
     let mut problem = BvpProblem::new(Bratu, Scheme::Collocation, mesh).unwrap();
     problem.set("lambda", 0.0).unwrap();
-    let start = problem.solve(&Guess::Function(&|_| vec![0.0, 0.0]), &NewtonOptions::default()).unwrap();
+    let start = problem
+        .solve(
+            &Guess::Function(&|_| vec![0.0, 0.0]),
+            &NewtonOptions::default(),
+        )
+        .unwrap();
     let options = ContinuationOptions {
-        step: StepControl { initial: 0.1, max: 2.0, ..Default::default() },
+        step: StepControl {
+            initial: 0.1,
+            max: 2.0,
+            ..Default::default()
+        },
         max_steps: 30,
         ..Default::default()
     };
     let mut group = c.benchmark_group("palc_bratu");
     group.sample_size(10);
-    group.bench_function("30_steps/8000", |b| b.iter(|| Palc.run(&problem, &start, "lambda", &options, &mut ()).unwrap()));
+    group.bench_function("30_steps/8000", |b| {
+        b.iter(|| {
+            Palc.run(&problem, &start, "lambda", &options, &mut ())
+                .unwrap()
+        })
+    });
     group.finish();
 }
 

@@ -1,13 +1,15 @@
 //! The block Jacobian of a discretised BVP and its assembly by forward-mode
 //! dual numbers.
 //!
-//! Each interval residual depends on `2m + k` local unknowns (the two end
-//! nodes and the `k` active parameters), so one evaluation of the residual
-//! with a vector dual number of that width gives the whole local block: the
-//! sparsity of the stencil is the seeding. Widths are rounded up to a few
-//! size classes (4, 8, 16, 32) to bound monomorphisation; wider blocks are
-//! done in several passes. The derivative with respect to a continued
-//! parameter is just one more seeded direction.
+//! The model is differentiated where the schemes evaluate it: at every node
+//! (shared by its two intervals) and at every interval midpoint, by one
+//! evaluation of `f` with a vector dual number seeded on the `m` states and
+//! the `k` active parameters there; the scheme's own formula then gives the
+//! local block by the chain rule ([`Scheme::interval_jacobian`]). The
+//! boundary rows are seeded directly on `y(a)`, `y(b)` and the parameters.
+//! Widths are rounded up to a few size classes (4, 8, 16, 32) to bound
+//! monomorphisation; wider ones are done in several passes. The derivative
+//! with respect to a continued parameter is just one more seeded direction.
 
 use num_dual::DualSVec64;
 
@@ -154,7 +156,7 @@ pub(crate) struct Assembly<'a, M> {
 impl<M: Model> Assembly<'_, M> {
     /// Fill `jac` (already shaped) at the unknowns `u`.
     pub fn jacobian(&self, u: &[f64], jac: &mut Jacobian) {
-        let w = jac.local_width();
+        let w = (jac.states + jac.params).max(jac.local_width().div_ceil(2));
         match w {
             0..=4 => self.assemble::<4>(u, jac),
             5..=8 => self.assemble::<8>(u, jac),
@@ -166,71 +168,94 @@ impl<M: Model> Assembly<'_, M> {
     fn assemble<const N: usize>(&self, u: &[f64], jac: &mut Jacobian) {
         let m = self.model.states();
         let k = self.active.len();
-        let w = 2 * m + k;
+        let (w, wd) = (2 * m + k, m + k);
         let n = self.mesh.intervals();
         let x = self.mesh.nodes();
         let zero = DualSVec64::<N>::from(0.0);
         let mut p: Vec<DualSVec64<N>> = self.params.iter().map(|&v| v.into()).collect();
-        let mut ya = vec![zero; m];
-        let mut yb = vec![zero; m];
-        let mut scratch = vec![zero; self.scheme.scratch(m)];
-        let mut out = vec![zero; m.max(jac.boundary_rows)];
+        let mut y = vec![zero; m];
+        let mut f = vec![zero; m];
         let pbase = (n + 1) * m;
-        let seed_locals = |lo: usize,
-                           a: &[f64],
-                           b: &[f64],
-                           ya: &mut [DualSVec64<N>],
-                           yb: &mut [DualSVec64<N>],
-                           p: &mut [DualSVec64<N>]| {
+        // f and [∂f/∂y | ∂f/∂p] at (x, state), directions `lo..lo+N` of the m + k local unknowns.
+        let mut derivatives = |xv: f64, state: &[f64], value: &mut [f64], d: &mut [f64]| {
+            for lo in (0..wd).step_by(N) {
+                for j in 0..m {
+                    y[j] = seed::<N>(state[j], j, lo);
+                }
+                for (s, &idx) in self.active.iter().enumerate() {
+                    p[idx] = seed::<N>(u[pbase + s], m + s, lo);
+                }
+                self.model.rhs(xv, &y, &p, &mut f);
+                for r in 0..m {
+                    value[r] = f[r].re;
+                    extract(&f[r], lo, wd, &mut d[r * wd..(r + 1) * wd]);
+                }
+            }
+        };
+        // Node pass: each node's f and derivatives are shared by two intervals.
+        let mut fn_values = vec![0.0; (n + 1) * m];
+        let mut fn_derivs = vec![0.0; (n + 1) * m * wd];
+        for i in 0..=n {
+            derivatives(
+                x[i],
+                &u[i * m..(i + 1) * m],
+                &mut fn_values[i * m..(i + 1) * m],
+                &mut fn_derivs[i * m * wd..(i + 1) * m * wd],
+            );
+        }
+        let mut ym = vec![0.0; m];
+        let mut fm = vec![0.0; m];
+        let mut dm = vec![0.0; m * wd];
+        for i in 0..n {
+            let h = x[i + 1] - x[i];
+            let (fa, fb) = (
+                &fn_values[i * m..(i + 1) * m],
+                &fn_values[(i + 1) * m..(i + 2) * m],
+            );
+            self.scheme.midpoint(
+                h,
+                &u[i * m..(i + 1) * m],
+                &u[(i + 1) * m..(i + 2) * m],
+                fa,
+                fb,
+                &mut ym,
+            );
+            derivatives(0.5 * (x[i] + x[i + 1]), &ym, &mut fm, &mut dm);
+            let da = &fn_derivs[i * m * wd..(i + 1) * m * wd];
+            let db = &fn_derivs[(i + 1) * m * wd..(i + 2) * m * wd];
+            self.scheme.interval_jacobian(
+                h,
+                da,
+                db,
+                &dm,
+                m,
+                k,
+                &mut jac.blocks[i * m * w..(i + 1) * m * w],
+            );
+        }
+        self.boundary_jacobian::<N>(u, jac);
+    }
+
+    /// The boundary rows, seeding `y_0`, `y_N` and the active parameters.
+    fn boundary_jacobian<const N: usize>(&self, u: &[f64], jac: &mut Jacobian) {
+        let m = self.model.states();
+        let w = 2 * m + self.active.len();
+        let n = self.mesh.intervals();
+        let zero = DualSVec64::<N>::from(0.0);
+        let mut p: Vec<DualSVec64<N>> = self.params.iter().map(|&v| v.into()).collect();
+        let (mut ya, mut yb) = (vec![zero; m], vec![zero; m]);
+        let nb = jac.boundary_rows;
+        let mut out = vec![zero; nb];
+        let pbase = (n + 1) * m;
+        for lo in (0..w).step_by(N) {
             for j in 0..m {
-                ya[j] = seed::<N>(a[j], j, lo);
-                yb[j] = seed::<N>(b[j], m + j, lo);
+                ya[j] = seed::<N>(u[j], j, lo);
+                yb[j] = seed::<N>(u[n * m + j], m + j, lo);
             }
             for (s, &idx) in self.active.iter().enumerate() {
                 p[idx] = seed::<N>(u[pbase + s], 2 * m + s, lo);
             }
-        };
-        for i in 0..n {
-            for lo in (0..w).step_by(N) {
-                seed_locals(
-                    lo,
-                    &u[i * m..(i + 1) * m],
-                    &u[(i + 1) * m..(i + 2) * m],
-                    &mut ya,
-                    &mut yb,
-                    &mut p,
-                );
-                self.scheme.interval_residual(
-                    self.model,
-                    x[i],
-                    x[i + 1],
-                    &ya,
-                    &yb,
-                    &p,
-                    &mut scratch,
-                    &mut out[..m],
-                );
-                for r in 0..m {
-                    extract(
-                        &out[r],
-                        lo,
-                        w,
-                        &mut jac.blocks[(i * m + r) * w..(i * m + r + 1) * w],
-                    );
-                }
-            }
-        }
-        let nb = jac.boundary_rows;
-        for lo in (0..w).step_by(N) {
-            seed_locals(
-                lo,
-                &u[..m],
-                &u[n * m..(n + 1) * m],
-                &mut ya,
-                &mut yb,
-                &mut p,
-            );
-            self.model.boundary(&ya, &yb, &p, &mut out[..nb]);
+            self.model.boundary(&ya, &yb, &p, &mut out);
             for r in 0..nb {
                 extract(&out[r], lo, w, &mut jac.boundary[r * w..(r + 1) * w]);
             }

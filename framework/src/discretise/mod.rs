@@ -46,6 +46,96 @@ impl Scheme {
         }
     }
 
+    /// The midpoint state at which `f` is evaluated inside the interval:
+    /// `(y_a + y_b)/2`, plus `h (f_a − f_b)/8` for collocation.
+    pub(crate) fn midpoint(
+        self,
+        h: f64,
+        ya: &[f64],
+        yb: &[f64],
+        fa: &[f64],
+        fb: &[f64],
+        ym: &mut [f64],
+    ) {
+        for j in 0..ya.len() {
+            ym[j] = 0.5 * (ya[j] + yb[j]);
+            if self == Self::Collocation {
+                ym[j] += h / 8.0 * (fa[j] - fb[j]);
+            }
+        }
+    }
+
+    /// The local Jacobian block `[∂r/∂y_a, ∂r/∂y_b, ∂r/∂p]` (row-major,
+    /// `m × (2m + k)`) of one interval from the model derivatives at its
+    /// ends and midpoint — the chain rule through the scheme's own formula
+    /// (as scipy's `construct_global_jac`); the model derivatives themselves
+    /// come from dual numbers. `da = [∂f/∂y | ∂f/∂p]` at `a` (`m × (m + k)`
+    /// row-major), likewise `db`, `dm` at the midpoint.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn interval_jacobian(
+        self,
+        h: f64,
+        da: &[f64],
+        db: &[f64],
+        dm: &[f64],
+        m: usize,
+        k: usize,
+        block: &mut [f64],
+    ) {
+        let wd = m + k;
+        let w = 2 * m + k;
+        // ∂y_m/∂(y_a, y_b, p) = [I/2 + (h/8) Fa,  I/2 − (h/8) Fb,  (h/8)(Fpa − Fpb)] (collocation),
+        // [I/2, I/2, 0] (box).
+        let c = if self == Self::Collocation {
+            h / 8.0
+        } else {
+            0.0
+        };
+        let dym = |j: usize, col: usize| -> f64 {
+            let eye = if col < 2 * m && col % m == j {
+                0.5
+            } else {
+                0.0
+            };
+            let term = if col < m {
+                c * da[j * wd + col]
+            } else if col < 2 * m {
+                -c * db[j * wd + col - m]
+            } else {
+                c * (da[j * wd + m + col - 2 * m] - db[j * wd + m + col - 2 * m])
+            };
+            eye + term
+        };
+        for r in 0..m {
+            for col in 0..w {
+                // d f_m[r] / d col = Σ_j Fm[r][j] ∂y_m[j]/∂col + (∂f_m/∂p if col is a parameter)
+                let mut dfm: f64 = (0..m).map(|j| dm[r * wd + j] * dym(j, col)).sum();
+                if col >= 2 * m {
+                    dfm += dm[r * wd + m + col - 2 * m];
+                }
+                let (dfa, dfb) = if col < m {
+                    (da[r * wd + col], 0.0)
+                } else if col < 2 * m {
+                    (0.0, db[r * wd + col - m])
+                } else {
+                    (da[r * wd + m + col - 2 * m], db[r * wd + m + col - 2 * m])
+                };
+                let eye = if col == r {
+                    -1.0 / h
+                } else if col == m + r {
+                    1.0 / h
+                } else {
+                    0.0
+                };
+                block[r * w + col] = eye
+                    - match self {
+                        Self::FiniteDifference => dfm,
+                        Self::Collocation => (dfa + 4.0 * dfm + dfb) / 6.0,
+                    };
+            }
+        }
+    }
+
     /// Scalars of scratch space needed by [`Scheme::interval_residual`] for `m` states.
     pub(crate) fn scratch(self, m: usize) -> usize {
         4 * m
