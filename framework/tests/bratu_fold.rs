@@ -68,6 +68,16 @@ fn collocation_fold_and_upper_branch() {
     assert_eq!(branch.points.last().unwrap().stable, Some(false));
     // The upper branch comes back down in lambda.
     assert!(branch.points.last().unwrap().parameter < 1.0);
+    // The branch as CSV: a header named by the model's outputs, one row per point.
+    let mut csv = Vec::new();
+    branch.write_csv(&mut csv).unwrap();
+    let text = String::from_utf8(csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "lambda,slope_a,mean,ds,newton_iterations,stable"
+    );
+    assert_eq!(lines.count(), branch.points.len());
 }
 
 #[test]

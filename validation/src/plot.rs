@@ -4,12 +4,12 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-/// One curve of a plot.
-pub struct Series<'a> {
+/// One curve of a plot, possibly in several disconnected segments.
+pub struct Series {
     /// Legend label.
     pub label: String,
-    /// Points.
-    pub points: &'a [(f64, f64)],
+    /// Segments of points; lines are not drawn between segments.
+    pub segments: Vec<Vec<(f64, f64)>>,
     /// Draw as markers instead of a line.
     pub markers: bool,
 }
@@ -28,7 +28,7 @@ pub fn line_plot(
 ) -> Result<(), String> {
     let all = series
         .iter()
-        .flat_map(|s| s.points.iter())
+        .flat_map(|s| s.segments.iter().flatten())
         .filter(|p| p.0.is_finite() && p.1.is_finite());
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
@@ -81,27 +81,33 @@ pub fn line_plot(
     }
     for (i, s) in series.iter().enumerate() {
         let color = Palette99::pick(i).to_rgba();
-        if s.markers {
-            chart
-                .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                .map_err(err)?
-                .label(s.label.clone())
-                .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
-        } else {
-            chart
-                .draw_series(LineSeries::new(
-                    s.points.iter().copied(),
-                    color.stroke_width(2),
-                ))
-                .map_err(err)?
-                .label(s.label.clone())
-                .legend(move |(x, y)| {
+        for (k, segment) in s.segments.iter().enumerate() {
+            let drawn = if s.markers {
+                chart
+                    .draw_series(segment.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                    .map_err(err)?
+            } else {
+                chart
+                    .draw_series(LineSeries::new(
+                        segment.iter().copied(),
+                        color.stroke_width(2),
+                    ))
+                    .map_err(err)?
+            };
+            if k == 0 && s.markers {
+                drawn
+                    .label(s.label.clone())
+                    .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));
+            } else if k == 0 {
+                drawn.label(s.label.clone()).legend(move |(x, y)| {
                     PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
                 });
+            }
         }
     }
     chart
         .configure_series_labels()
+        .position(SeriesLabelPosition::UpperLeft)
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
         .draw()

@@ -244,25 +244,30 @@ pub fn write_curve_svg(
     x_scale: f64,
     points: &[CurvePoint],
 ) -> Result<(), JobError> {
-    let stable: Vec<(f64, f64)> = points
-        .iter()
-        .filter(|p| p.stable)
-        .map(|p| (p.h * x_scale, p.f))
-        .collect();
-    let unstable: Vec<(f64, f64)> = points
-        .iter()
-        .filter(|p| !p.stable)
-        .map(|p| (p.h * x_scale, p.f))
-        .collect();
+    // Runs of equal stability, so that no line joins the two stable branches.
+    let mut runs: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
+    for p in points {
+        match runs.last_mut() {
+            Some((stable, run)) if *stable == p.stable => run.push((p.h * x_scale, p.f)),
+            _ => runs.push((p.stable, vec![(p.h * x_scale, p.f)])),
+        }
+    }
+    let pick = |want: bool| -> Vec<Vec<(f64, f64)>> {
+        runs.iter()
+            .filter(|(s, _)| *s == want)
+            .map(|(_, r)| r.clone())
+            .collect()
+    };
     let mut series = vec![Series {
         label: "stable".into(),
-        points: &stable,
+        segments: pick(true),
         markers: false,
     }];
+    let unstable = pick(false);
     if !unstable.is_empty() {
         series.push(Series {
             label: "unstable (between jump-out and jump-in)".into(),
-            points: &unstable,
+            segments: unstable,
             markers: true,
         });
     }
