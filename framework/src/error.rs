@@ -190,7 +190,7 @@ pub enum NewtonFailure {
 }
 
 /// Diagnostics of a Newton run (converged or not).
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Clone, PartialEq, serde::Serialize)]
 pub struct NewtonReport {
     /// Iterations performed.
     pub iterations: usize,
@@ -206,6 +206,24 @@ pub struct NewtonReport {
     pub failure: Option<NewtonFailure>,
     /// The last iterate (the solution when converged).
     pub last_iterate: Vec<f64>,
+}
+
+impl std::fmt::Debug for NewtonReport {
+    /// Everything but the last iterate, which is summarised by its length.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("NewtonReport")
+            .field("iterations", &self.iterations)
+            .field("residual_norms", &self.residual_norms)
+            .field("step_norms", &self.step_norms)
+            .field("damping", &self.damping)
+            .field("worst_row", &self.worst_row)
+            .field("failure", &self.failure)
+            .field(
+                "last_iterate",
+                &format_args!("[{} values]", self.last_iterate.len()),
+            )
+            .finish()
+    }
 }
 
 /// Newton did not converge.

@@ -18,6 +18,7 @@
 
 pub mod bradley;
 pub mod error;
+pub mod hencky;
 pub mod micro;
 pub mod tabor;
 pub mod traction;

@@ -168,6 +168,8 @@ impl<L: TractionLaw> MicroProblem<L> {
         }
         let mut bulge = self.problem.clone();
         bulge.set("adhesion", 0.0)?;
+        // Sphere far away, so that the (unused) traction integrals stay finite.
+        bulge.set("delta", 1e6)?;
         Ok(Some(solve_from_flat(&mut bulge, &self.newton)?))
     }
 
