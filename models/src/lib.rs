@@ -19,6 +19,7 @@
 pub mod bradley;
 pub mod error;
 pub mod hencky;
+pub mod jkr;
 pub mod micro;
 pub mod tabor;
 pub mod traction;

@@ -276,3 +276,29 @@ fn from_extended<M: Model + Clone>(
         extended: solution,
     }
 }
+
+/// Re-locate an output extremum found on a branch of `problem` (continued
+/// in `parameter`) on the mesh `mesh`, e.g. the halved mesh of a two-mesh
+/// error estimate: the problem with `output` prescribed and `parameter`
+/// freed is the one whose fold the extremum is.
+///
+/// # Errors
+/// [`SolveError`] for an unknown name or a failed extended Newton.
+pub fn relocate_extremum<M: Model + Clone>(
+    problem: &BvpProblem<M>,
+    output: &str,
+    parameter: &str,
+    located: &LocatedFold,
+    mesh: crate::mesh::Mesh,
+    options: &NewtonOptions,
+) -> Result<LocatedFold, SolveError> {
+    let mut prescribed = problem.clone();
+    prescribed.mesh = mesh;
+    let n = prescribed.parameter_values().len();
+    prescribed.set_values(&located.solution.params[..n]);
+    let value = located.solution.output(output).unwrap_or(f64::NAN);
+    prescribed.prescribe(output, value)?;
+    prescribed.free(parameter)?;
+    let target = prescribed.index(output)?;
+    relocate(&prescribed, target, located, options)
+}

@@ -12,7 +12,7 @@
 //! spurious force maxima each time the contact line crosses a node; if the
 //! branch shows several located maxima, the largest is taken.
 
-use tabor_framework::continuation::fold::{relocate, LocatedFold};
+use tabor_framework::continuation::fold::relocate_extremum;
 use tabor_framework::continuation::{Bounds, ContinuationError, Direction, Location, StepControl};
 use tabor_framework::prelude::*;
 
@@ -283,7 +283,14 @@ impl<L: TractionLaw> MicroProblem<L> {
                 delta_reached: best.parameter,
             });
         };
-        let fine = self.relocate_refined(coarse)?;
+        let fine = relocate_extremum(
+            &self.problem,
+            "force",
+            "delta",
+            coarse,
+            self.problem.mesh.halved(),
+            &self.newton,
+        )?;
         let f_coarse = coarse.solution.outputs[0];
         let f_fine = fine.solution.outputs[0];
         let order = self.problem.scheme.order() as i32;
@@ -298,17 +305,6 @@ impl<L: TractionLaw> MicroProblem<L> {
             branch_steps: branch.points.len(),
             solution: fine.solution,
         })
-    }
-
-    /// Re-locate a force maximum on the mesh with every interval halved.
-    fn relocate_refined(&self, coarse: &LocatedFold) -> Result<LocatedFold, ModelError> {
-        let mut refined = self.problem.clone();
-        refined.mesh = refined.mesh.halved();
-        refined.set_values(&coarse.solution.params[..refined.parameter_values().len()]);
-        refined.prescribe("force", coarse.solution.outputs[0])?;
-        refined.free("delta")?;
-        let target = refined.index("force")?;
-        Ok(relocate(&refined, target, coarse, &self.newton)?)
     }
 }
 

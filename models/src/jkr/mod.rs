@@ -1,0 +1,8 @@
+//! The macroscopic (JKR-type) membrane adhesion model with a free contact
+//! radius, its F–Δ̄ and F–A branches and the pull-off fold.
+
+mod branch;
+mod model;
+
+pub use branch::{MacroBranch, MacroInput, MacroProblem, MacroPullOff};
+pub use model::Jkr;
