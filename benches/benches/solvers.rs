@@ -120,9 +120,33 @@ fn bratu_arclength(c: &mut Criterion) {
     group.finish();
 }
 
+fn macro_curve(c: &mut Criterion) {
+    // The Fig 3 base case: the F–A branch from A = 1e-4 R̄_s to R̄_s/0.9 with
+    // its located pull-off fold and the refined-mesh re-location.
+    let input = tabor_models::jkr::MacroInput {
+        gamma: 0.05,
+        t_pre: 0.01,
+        pressure: 5e-5,
+        alpha: 0.05,
+        nu: 0.165,
+    };
+    let mut group = c.benchmark_group("macro_curve");
+    group.sample_size(10);
+    for intervals in [100usize, 400] {
+        let problem = tabor_models::jkr::MacroProblem::new(input, intervals).unwrap();
+        let a_max = problem.problem.model().inner.rs_bar / 0.9;
+        group.bench_with_input(
+            BenchmarkId::new("fig3_base", intervals),
+            &intervals,
+            |b, _| b.iter(|| problem.branch(a_max).unwrap()),
+        );
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = newton_pieces, bratu_arclength
+    targets = newton_pieces, bratu_arclength, macro_curve
 }
 criterion_main!(benches);

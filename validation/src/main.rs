@@ -32,6 +32,34 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The macroscopic (JKR-type) model: F-Delta and F-A branch and pull-off.
+    #[command(name = "macro", allow_negative_numbers = true)]
+    Macro {
+        /// Gamma = gamma/Et.
+        #[arg(long)]
+        gamma: f64,
+        /// T_pre/Et.
+        #[arg(long, default_value_t = 0.0)]
+        t_pre: f64,
+        /// P = p R_s/Et.
+        #[arg(long, default_value_t = 0.0)]
+        p: f64,
+        /// alpha = R_s/R_f.
+        #[arg(long)]
+        alpha: f64,
+        /// Poisson ratio.
+        #[arg(long, default_value_t = 0.165)]
+        nu: f64,
+        /// Largest contact radius A of the branch (default min(4, 0.9 R_f bar)).
+        #[arg(long)]
+        a_max: Option<f64>,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+        /// CSV output of the branch (columns A,Delta,F,stable).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
     /// The whole force-displacement branch F(H) with stability flags.
     #[command(allow_negative_numbers = true)]
     Curve {
@@ -182,6 +210,25 @@ fn execute(cli: Cli) -> Result<(), JobError> {
                 );
             }
             Ok(())
+        }
+        Some(Command::Macro {
+            gamma,
+            t_pre,
+            p,
+            alpha,
+            nu,
+            a_max,
+            json,
+            out,
+        }) => {
+            let input = tabor_models::jkr::MacroInput {
+                gamma,
+                t_pre,
+                pressure: p,
+                alpha,
+                nu,
+            };
+            run::macro_job(input, a_max, json, out.as_deref())
         }
         Some(Command::Curve { params, h_max, out }) => {
             let points = run::curve(&params.input()?, h_max)?;

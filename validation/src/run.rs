@@ -281,3 +281,54 @@ pub fn write_curve_svg(
     )
     .map_err(JobError::Output)
 }
+
+/// The macro job: branch, pull-off, optional CSV, printed summary or JSON.
+///
+/// # Errors
+/// [`JobError`] for bad input, a failed solve or unwritable output.
+pub fn macro_job(
+    input: tabor_models::jkr::MacroInput,
+    a_max: Option<f64>,
+    json: bool,
+    out: Option<&Path>,
+) -> Result<(), JobError> {
+    let started = std::time::Instant::now();
+    let problem = tabor_models::jkr::MacroProblem::new(input, 400)?;
+    let rf_bar = problem.problem.model().inner.rf_bar;
+    let a_max = a_max.unwrap_or_else(|| 4.0_f64.min(0.9 * rf_bar));
+    if !(a_max > 0.0 && a_max < rf_bar) {
+        return Err(JobError::Input(format!(
+            "a_max = {a_max} is outside (0, {rf_bar}) (R_f bar)"
+        )));
+    }
+    let branch = problem.branch(a_max)?;
+    if let Some(path) = out {
+        let fail = |e: std::io::Error| JobError::Output(format!("{}: {e}", path.display()));
+        let mut file = std::io::BufWriter::new(std::fs::File::create(path).map_err(fail)?);
+        writeln!(file, "A,Delta,F,stable").map_err(fail)?;
+        for p in &branch.points {
+            writeln!(
+                file,
+                "{:.12e},{:.12e},{:.12e},{}",
+                p.a,
+                p.delta,
+                p.f,
+                u8::from(p.stable)
+            )
+            .map_err(fail)?;
+        }
+    }
+    let pull = &branch.pull_off;
+    if json {
+        let mut value = serde_json::to_value(pull).map_err(|e| JobError::Output(e.to_string()))?;
+        value["points"] = branch.points.len().into();
+        value["seconds"] = started.elapsed().as_secs_f64().into();
+        println!("{value}");
+    } else {
+        println!(
+            "F_c = {:.9} +- {:.1e}, A_c = {:.6}, Delta_c = {:.6} (R_s bar = {:.6}, R_f bar = {:.6}, delta0 = {:.6})",
+            pull.f_c, pull.f_c_error, pull.a_c, pull.delta_c, pull.rs_bar, pull.rf_bar, pull.delta0
+        );
+    }
+    Ok(())
+}
