@@ -32,6 +32,27 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// F_c along a log-spaced range of one sub-parameter (warm-started fold solves).
+    #[command(allow_negative_numbers = true)]
+    Sweep {
+        /// The swept parameter.
+        #[arg(value_enum)]
+        parameter: run::Swept,
+        /// First value.
+        #[arg(long)]
+        from: f64,
+        /// Last value.
+        #[arg(long)]
+        to: f64,
+        /// Number of log-spaced points (>= 2).
+        #[arg(long, default_value_t = 11)]
+        points: usize,
+        #[command(flatten)]
+        params: Params,
+        /// CSV output, written point by point.
+        #[arg(long)]
+        out: PathBuf,
+    },
     /// The macroscopic (JKR-type) model: F-Delta and F-A branch and pull-off.
     #[command(name = "macro", allow_negative_numbers = true)]
     Macro {
@@ -210,6 +231,21 @@ fn execute(cli: Cli) -> Result<(), JobError> {
                 );
             }
             Ok(())
+        }
+        Some(Command::Sweep {
+            parameter,
+            from,
+            to,
+            points,
+            params,
+            out,
+        }) => {
+            let mut base = params.clone();
+            if base.lambda_e.is_none() {
+                base.lambda_e = Some(from);
+            }
+            let input = base.input()?;
+            run::sweep_job(input.dimensionless, parameter, from, to, points, &out)
         }
         Some(Command::Macro {
             gamma,

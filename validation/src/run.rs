@@ -332,3 +332,121 @@ pub fn macro_job(
     }
     Ok(())
 }
+
+/// A sweepable sub-parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Swept {
+    /// λ_E.
+    LambdaE,
+    /// λ_T.
+    LambdaT,
+    /// λ_p.
+    LambdaP,
+}
+
+/// The inputs of a log-spaced sweep of `parameter` from `from` to `to`.
+///
+/// # Errors
+/// [`JobError::Input`] for fewer than 2 points or a non-positive end.
+pub fn sweep_inputs(
+    base: Dimensionless,
+    parameter: Swept,
+    from: f64,
+    to: f64,
+    points: usize,
+) -> Result<Vec<Dimensionless>, JobError> {
+    if points < 2 {
+        return Err(JobError::Input(format!(
+            "points = {points} is outside [2, inf)"
+        )));
+    }
+    for (name, v) in [("from", from), ("to", to)] {
+        if !(v > 0.0 && v.is_finite()) {
+            return Err(JobError::Input(format!("{name} = {v} is outside (0, inf)")));
+        }
+    }
+    let inputs: Vec<Dimensionless> = (0..points)
+        .map(|k| {
+            let v = from * (to / from).powf(k as f64 / (points - 1) as f64);
+            let mut d = base;
+            match parameter {
+                Swept::LambdaE => d.lambda_e = v,
+                Swept::LambdaT => d.lambda_t = v,
+                Swept::LambdaP => d.lambda_p = v,
+            }
+            d
+        })
+        .collect();
+    for d in &inputs {
+        d.validate().map_err(|e| JobError::Input(e.to_string()))?;
+    }
+    Ok(inputs)
+}
+
+/// Sweep and write `swept,lambda,F_c,F_c_error,H_c,warm` row by row, with a
+/// progress bar on a terminal; Ctrl-C stops after the current point and
+/// keeps the rows written.
+///
+/// # Errors
+/// [`JobError`] for bad input, unwritable output or a failed point.
+pub fn sweep_job(
+    base: Dimensionless,
+    parameter: Swept,
+    from: f64,
+    to: f64,
+    points: usize,
+    out: &Path,
+) -> Result<(), JobError> {
+    let inputs = sweep_inputs(base, parameter, from, to, points)?;
+    let fail = |e: std::io::Error| JobError::Output(format!("{}: {e}", out.display()));
+    let mut file = std::io::BufWriter::new(std::fs::File::create(out).map_err(fail)?);
+    let name = match parameter {
+        Swept::LambdaE => "lambda_E",
+        Swept::LambdaT => "lambda_T",
+        Swept::LambdaP => "lambda_p",
+    };
+    writeln!(file, "{name},lambda,F_c,F_c_error,H_c,warm").map_err(fail)?;
+    file.flush().map_err(fail)?;
+    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let flag = stop.clone();
+    // A second handler cannot be installed in the same process; ignore that case.
+    let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::SeqCst));
+    let bar = indicatif::ProgressBar::new(inputs.len() as u64);
+    let mut io_error = None;
+    let result =
+        tabor_models::micro::sweep(&Lj39, &inputs, DEFAULT_SPACING, Scheme::Collocation, |p| {
+            let value = match parameter {
+                Swept::LambdaE => p.input.lambda_e,
+                Swept::LambdaT => p.input.lambda_t,
+                Swept::LambdaP => p.input.lambda_p,
+            };
+            let row = writeln!(
+                file,
+                "{value:.10e},{:.10e},{:.12e},{:.3e},{:.8e},{}",
+                p.lambda,
+                p.pull_off.f_c,
+                p.pull_off.f_c_error,
+                p.pull_off.h_c,
+                u8::from(p.warm)
+            )
+            .and_then(|_| file.flush());
+            if let Err(e) = row {
+                io_error = Some(e);
+                return false;
+            }
+            bar.inc(1);
+            !stop.load(std::sync::atomic::Ordering::SeqCst)
+        });
+    bar.finish_and_clear();
+    if let Some(e) = io_error {
+        return Err(fail(e));
+    }
+    let done = result?;
+    println!(
+        "wrote {} ({} of {} points)",
+        out.display(),
+        done.len(),
+        inputs.len()
+    );
+    Ok(())
+}

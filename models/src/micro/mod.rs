@@ -6,8 +6,10 @@ mod mesh;
 mod model;
 mod pulloff;
 mod start;
+mod sweep;
 
 pub use mesh::{micro_mesh, DEFAULT_SPACING};
 pub use model::{param, Micro};
 pub use pulloff::{MicroProblem, PullOff, Retraction};
 pub use start::solve_from_flat;
+pub use sweep::{sweep, SweepPoint};

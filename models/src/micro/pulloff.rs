@@ -12,7 +12,7 @@
 //! spurious force maxima each time the contact line crosses a node; if the
 //! branch shows several located maxima, the largest is taken.
 
-use tabor_framework::continuation::fold::relocate_extremum;
+use tabor_framework::continuation::fold::{relocate_extremum, LocatedFold};
 use tabor_framework::continuation::{Bounds, ContinuationError, Direction, Location, StepControl};
 use tabor_framework::prelude::*;
 
@@ -66,6 +66,9 @@ pub struct PullOff {
     /// The solution at pull-off (refined mesh).
     #[serde(skip)]
     pub solution: Solution,
+    /// The located fold on the base mesh (the warm start of a sweep).
+    #[serde(skip)]
+    pub located: LocatedFold,
 }
 
 impl<L: TractionLaw> MicroProblem<L> {
@@ -283,27 +286,41 @@ impl<L: TractionLaw> MicroProblem<L> {
                 delta_reached: best.parameter,
             });
         };
+        self.finish_pull_off(coarse.clone(), retraction.w_c, branch.points.len())
+    }
+
+    /// Complete a located force maximum on the base mesh into a [`PullOff`]:
+    /// re-locate it on the halved mesh for the error estimate.
+    ///
+    /// # Errors
+    /// [`ModelError::Solve`] if the refined fold solve fails.
+    pub(crate) fn finish_pull_off(
+        &self,
+        coarse: LocatedFold,
+        w_c: f64,
+        branch_steps: usize,
+    ) -> Result<PullOff, ModelError> {
         let fine = relocate_extremum(
             &self.problem,
             "force",
             "delta",
-            coarse,
+            &coarse,
             self.problem.mesh.halved(),
             &self.newton,
         )?;
-        let f_coarse = coarse.solution.outputs[0];
-        let f_fine = fine.solution.outputs[0];
+        let (f_coarse, f_fine) = (coarse.solution.outputs[0], fine.solution.outputs[0]);
         let order = self.problem.scheme.order() as i32;
         let delta_c = fine.solution.params[param::DELTA];
         Ok(PullOff {
             f_c: f_fine,
             f_c_error: (f_fine - f_coarse).abs() / (2f64.powi(order) - 1.0),
             delta_c,
-            h_c: delta_c - 1.0 - retraction.w_c,
-            w_c: retraction.w_c,
+            h_c: delta_c - 1.0 - w_c,
+            w_c,
             mesh_points: fine.solution.mesh.nodes().len(),
-            branch_steps: branch.points.len(),
+            branch_steps,
             solution: fine.solution,
+            located: coarse,
         })
     }
 }

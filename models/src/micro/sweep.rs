@@ -1,0 +1,140 @@
+//! Sweeps of the pull-off force over one Tabor sub-parameter by warm-started
+//! fold solves: the located pull-off fold of the previous point, with the
+//! new parameter values patched in, starts Newton on the extended system of
+//! the next point (on that point's own mesh); only when that fails is a new
+//! retraction traced. Each point still gets its two-mesh error estimate.
+
+use tabor_framework::continuation::fold::{relocate_extremum, LocatedFold};
+use tabor_framework::prelude::*;
+
+use super::model::param;
+use super::pulloff::{MicroProblem, PullOff};
+use crate::error::ModelError;
+use crate::tabor::Dimensionless;
+use crate::traction::TractionLaw;
+
+/// One point of a sweep.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct SweepPoint {
+    /// The inputs of the point.
+    pub input: Dimensionless,
+    /// Combined λ.
+    pub lambda: f64,
+    /// The pull-off.
+    pub pull_off: PullOff,
+    /// Whether it came from the warm-started fold solve (else a new retraction).
+    pub warm: bool,
+}
+
+/// Pull-off forces for `inputs` in order, each warm-started from the one
+/// before; `on_point` is called as each finishes (for streaming output) and
+/// may return `false` to stop early.
+///
+/// # Errors
+/// [`ModelError`] if a point fails both ways; the points before it were
+/// already passed to `on_point`.
+pub fn sweep<L: TractionLaw>(
+    law: &L,
+    inputs: &[Dimensionless],
+    spacing: f64,
+    scheme: Scheme,
+    mut on_point: impl FnMut(&SweepPoint) -> bool,
+) -> Result<Vec<SweepPoint>, ModelError> {
+    let mut points: Vec<SweepPoint> = Vec::with_capacity(inputs.len());
+    for input in inputs {
+        let problem = MicroProblem::rescaled(law.clone(), input, spacing, scheme)?;
+        let warm = points
+            .last()
+            .and_then(|last| {
+                warm_fold(
+                    law,
+                    &last.input,
+                    input,
+                    &last.pull_off.located,
+                    spacing,
+                    scheme,
+                    0,
+                )
+                .ok()
+            })
+            .and_then(|fold| {
+                problem
+                    .bulge_height()
+                    .and_then(|w_c| problem.finish_pull_off(fold, w_c, 0))
+                    .ok()
+            });
+        let (pull_off, warm) = match warm {
+            Some(p) => (p, true),
+            None => (problem.pull_off(&mut ())?, false),
+        };
+        let point = SweepPoint {
+            input: *input,
+            lambda: input.lambda(),
+            pull_off,
+            warm,
+        };
+        let go_on = on_point(&point);
+        points.push(point);
+        if !go_on {
+            break;
+        }
+    }
+    Ok(points)
+}
+
+/// Halvings of the parameter step allowed when a warm start fails.
+const MAX_HALVINGS: usize = 4;
+
+/// The located fold (base mesh) at `to`, warm-started from `located` at
+/// `from`; if Newton fails, the step is split at its geometric midpoint.
+fn warm_fold<L: TractionLaw>(
+    law: &L,
+    from: &Dimensionless,
+    to: &Dimensionless,
+    located: &LocatedFold,
+    spacing: f64,
+    scheme: Scheme,
+    depth: usize,
+) -> Result<LocatedFold, ModelError> {
+    let problem = MicroProblem::rescaled(law.clone(), to, spacing, scheme)?;
+    let mut start = located.clone();
+    let values = problem.problem.parameter_values();
+    for i in [param::ADHESION, param::PRETENSION, param::PRESSURE] {
+        start.solution.params[i] = values[i];
+        start.extended.params[i] = values[i];
+    }
+    match relocate_extremum(
+        &problem.problem,
+        "force",
+        "delta",
+        &start,
+        problem.problem.mesh.clone(),
+        &problem.newton,
+    ) {
+        Ok(fold) => Ok(fold),
+        Err(e) if depth >= MAX_HALVINGS => Err(e.into()),
+        Err(_) => {
+            let mid = midpoint(from, to);
+            let half = warm_fold(law, from, &mid, located, spacing, scheme, depth + 1)?;
+            warm_fold(law, &mid, to, &half, spacing, scheme, depth + 1)
+        }
+    }
+}
+
+/// Geometric midpoint of two inputs (infinite sub-parameters stay infinite).
+fn midpoint(a: &Dimensionless, b: &Dimensionless) -> Dimensionless {
+    let g = |x: f64, y: f64| {
+        if x.is_infinite() || y.is_infinite() {
+            y
+        } else {
+            (x * y).sqrt()
+        }
+    };
+    Dimensionless {
+        lambda_e: g(a.lambda_e, b.lambda_e),
+        lambda_t: g(a.lambda_t, b.lambda_t),
+        lambda_p: g(a.lambda_p, b.lambda_p),
+        rf_bar: g(a.rf_bar, b.rf_bar),
+        nu: b.nu,
+    }
+}
