@@ -206,6 +206,7 @@ impl<M: Model> Assembly<'_, M> {
         let mut ym = vec![0.0; m];
         let mut fm = vec![0.0; m];
         let mut dm = vec![0.0; m * wd];
+        let mut dymat = Vec::with_capacity(m * w);
         for i in 0..n {
             let h = x[i + 1] - x[i];
             let (fa, fb) = (
@@ -230,6 +231,7 @@ impl<M: Model> Assembly<'_, M> {
                 &dm,
                 m,
                 k,
+                &mut dymat,
                 &mut jac.blocks[i * m * w..(i + 1) * m * w],
             );
         }

@@ -70,7 +70,7 @@ impl Scheme {
     /// ends and midpoint — the chain rule through the scheme's own formula
     /// (as scipy's `construct_global_jac`); the model derivatives themselves
     /// come from dual numbers. `da = [∂f/∂y | ∂f/∂p]` at `a` (`m × (m + k)`
-    /// row-major), likewise `db`, `dm` at the midpoint.
+    /// row-major), likewise `db`, `dm` at the midpoint; `dymat` is scratch.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn interval_jacobian(
         self,
@@ -80,59 +80,57 @@ impl Scheme {
         dm: &[f64],
         m: usize,
         k: usize,
+        dymat: &mut Vec<f64>,
         block: &mut [f64],
     ) {
         let wd = m + k;
         let w = 2 * m + k;
-        // ∂y_m/∂(y_a, y_b, p) = [I/2 + (h/8) Fa,  I/2 − (h/8) Fb,  (h/8)(Fpa − Fpb)] (collocation),
-        // [I/2, I/2, 0] (box).
         let c = if self == Self::Collocation {
             h / 8.0
         } else {
             0.0
         };
-        let dym = |j: usize, col: usize| -> f64 {
-            let eye = if col < 2 * m && col % m == j {
-                0.5
-            } else {
-                0.0
-            };
-            let term = if col < m {
-                c * da[j * wd + col]
-            } else if col < 2 * m {
-                -c * db[j * wd + col - m]
-            } else {
-                c * (da[j * wd + m + col - 2 * m] - db[j * wd + m + col - 2 * m])
-            };
-            eye + term
-        };
-        for r in 0..m {
-            for col in 0..w {
-                // d f_m[r] / d col = Σ_j Fm[r][j] ∂y_m[j]/∂col + (∂f_m/∂p if col is a parameter)
-                let mut dfm: f64 = (0..m).map(|j| dm[r * wd + j] * dym(j, col)).sum();
-                if col >= 2 * m {
-                    dfm += dm[r * wd + m + col - 2 * m];
-                }
-                let (dfa, dfb) = if col < m {
-                    (da[r * wd + col], 0.0)
-                } else if col < 2 * m {
-                    (0.0, db[r * wd + col - m])
-                } else {
-                    (da[r * wd + m + col - 2 * m], db[r * wd + m + col - 2 * m])
-                };
-                let eye = if col == r {
-                    -1.0 / h
-                } else if col == m + r {
-                    1.0 / h
-                } else {
-                    0.0
-                };
-                block[r * w + col] = eye
-                    - match self {
-                        Self::FiniteDifference => dfm,
-                        Self::Collocation => (dfa + 4.0 * dfm + dfb) / 6.0,
-                    };
+        // The local block is assembled in `block` in three steps:
+        // 1. block ← ∂y_m/∂(y_a, y_b, p) = [I/2 + c Fa, I/2 − c Fb, c (Fpa − Fpb)] (m × w);
+        for j in 0..m {
+            let row = &mut block[j * w..(j + 1) * w];
+            for col in 0..m {
+                row[col] = c * da[j * wd + col];
+                row[m + col] = -c * db[j * wd + col];
             }
+            for l in 0..k {
+                row[2 * m + l] = c * (da[j * wd + m + l] - db[j * wd + m + l]);
+            }
+            row[j] += 0.5;
+            row[m + j] += 0.5;
+        }
+        // 2. d f_m = Fm · (∂y_m/∂·) + [0, 0, Fpm], row by row into a small buffer;
+        // 3. r = (y_b − y_a)/h − weights·(f_a, f_m, f_b).
+        let (wa, wm) = match self {
+            Self::FiniteDifference => (0.0, 1.0),
+            Self::Collocation => (1.0 / 6.0, 4.0 / 6.0),
+        };
+        dymat.clear();
+        dymat.extend_from_slice(&block[..m * w]);
+        for r in 0..m {
+            let out = &mut block[r * w..(r + 1) * w];
+            for col in 0..w {
+                let mut dfm = 0.0;
+                for j in 0..m {
+                    dfm += dm[r * wd + j] * dymat[j * w + col];
+                }
+                out[col] = -wm * dfm;
+            }
+            for l in 0..k {
+                out[2 * m + l] -=
+                    wm * dm[r * wd + m + l] + wa * (da[r * wd + m + l] + db[r * wd + m + l]);
+            }
+            for col in 0..m {
+                out[col] -= wa * da[r * wd + col];
+                out[m + col] -= wa * db[r * wd + col];
+            }
+            out[r] -= 1.0 / h;
+            out[m + r] += 1.0 / h;
         }
     }
 
