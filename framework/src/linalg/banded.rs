@@ -227,18 +227,33 @@ impl BandedLu {
                     self.ab.swap(a, b);
                 }
             }
-            let pivot = self.ab[self.index(j, j)];
+            // Column j below the diagonal is contiguous in band storage, and so
+            // is the part of every later column that the update touches.
+            let diag = self.index(j, j);
+            let pivot = self.ab[diag];
+            let mut multipliers = [0.0; 64];
+            let use_stack = km <= multipliers.len();
             for r in 1..=km {
-                let k = self.index(j + r, j);
-                self.ab[k] /= pivot;
+                self.ab[diag + r] /= pivot;
+                if use_stack {
+                    multipliers[r - 1] = self.ab[diag + r];
+                }
             }
             for c in j + 1..=ju {
-                let top = self.ab[self.index(j, c)];
-                if top != 0.0 {
+                let top_index = self.index(j, c);
+                let top = self.ab[top_index];
+                if top == 0.0 {
+                    continue;
+                }
+                if use_stack {
+                    let target = &mut self.ab[top_index + 1..top_index + 1 + km];
+                    for (t, l) in target.iter_mut().zip(&multipliers[..km]) {
+                        *t -= l * top;
+                    }
+                } else {
                     for r in 1..=km {
-                        let l = self.ab[self.index(j + r, j)];
-                        let k = self.index(j + r, c);
-                        self.ab[k] -= l * top;
+                        let l = self.ab[diag + r];
+                        self.ab[top_index + r] -= l * top;
                     }
                 }
             }
