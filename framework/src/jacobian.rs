@@ -5,7 +5,7 @@
 //! (shared by its two intervals) and at every interval midpoint, by one
 //! evaluation of `f` with a vector dual number seeded on the `m` states and
 //! the `k` active parameters there; the scheme's own formula then gives the
-//! local block by the chain rule ([`Scheme::interval_jacobian`]). The
+//! local block by the chain rule (`Scheme::interval_jacobian`). The
 //! boundary rows are seeded directly on `y(a)`, `y(b)` and the parameters.
 //! Widths are rounded up to a few size classes (4, 8, 16, 32) to bound
 //! monomorphisation; wider ones are done in several passes. The derivative

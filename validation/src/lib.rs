@@ -2,7 +2,7 @@
 //!
 //! The `tabor` command line and the reproduction of the paper against the
 //! authors' data: [`run`] holds the jobs the CLI calls (also used by the
-//! tests), [`reference`] reads the published CSVs, [`plot`] writes SVGs.
+//! tests), [`crate::reference`] reads the published CSVs, [`plot`] writes SVGs.
 #![warn(missing_docs)]
 // Numerical kernels index several arrays with one loop variable; iterator
 // chains would hide the stencil.
