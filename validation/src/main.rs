@@ -53,6 +53,15 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Reproduce a figure of the paper against the authors' data (CSV, SVG, report.md).
+    Reproduce {
+        /// The figure (only fig3 so far).
+        #[arg(value_enum)]
+        figure: run::Figure,
+        /// Output directory.
+        #[arg(long, default_value = "tabor-out/reproduce")]
+        out: PathBuf,
+    },
     /// The macroscopic (JKR-type) model: F-Delta and F-A branch and pull-off.
     #[command(name = "macro", allow_negative_numbers = true)]
     Macro {
@@ -247,6 +256,7 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             let input = base.input()?;
             run::sweep_job(input.dimensionless, parameter, from, to, points, &out)
         }
+        Some(Command::Reproduce { figure, out }) => run::reproduce_job(figure, &out),
         Some(Command::Macro {
             gamma,
             t_pre,

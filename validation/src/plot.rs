@@ -12,6 +12,8 @@ pub struct Series {
     pub segments: Vec<Vec<(f64, f64)>>,
     /// Draw as markers instead of a line.
     pub markers: bool,
+    /// Palette index (series that belong together share it).
+    pub color: usize,
 }
 
 /// Write an SVG line plot with optional log x axis and dashed reference levels.
@@ -79,8 +81,8 @@ pub fn line_plot(
             .label(label.to_string())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
     }
-    for (i, s) in series.iter().enumerate() {
-        let color = Palette99::pick(i).to_rgba();
+    for s in series {
+        let color = Palette99::pick(s.color).to_rgba();
         for (k, segment) in s.segments.iter().enumerate() {
             let drawn = if s.markers {
                 chart

@@ -262,6 +262,7 @@ pub fn write_curve_svg(
         label: "stable".into(),
         segments: pick(true),
         markers: false,
+        color: 0,
     }];
     let unstable = pick(false);
     if !unstable.is_empty() {
@@ -269,6 +270,7 @@ pub fn write_curve_svg(
             label: "unstable (between jump-out and jump-in)".into(),
             segments: unstable,
             markers: true,
+            color: 1,
         });
     }
     line_plot(
@@ -448,5 +450,55 @@ pub fn sweep_job(
         done.len(),
         inputs.len()
     );
+    Ok(())
+}
+
+/// A reproducible figure.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Figure {
+    /// Fig 3, the macro model (13 runs).
+    Fig3,
+}
+
+/// Reproduce `figure` into `dir`: curves as CSV as they finish, SVG panels,
+/// `report.md`; fails (exit 1) if any row fails.
+///
+/// # Errors
+/// [`JobError`] for unreadable data, a failed solve, unwritable output, or a
+/// failing comparison.
+pub fn reproduce_job(figure: Figure, dir: &Path) -> Result<(), JobError> {
+    let started = std::time::Instant::now();
+    std::fs::create_dir_all(dir)
+        .map_err(|e| JobError::Output(format!("{}: {e}", dir.display())))?;
+    let rows = match figure {
+        Figure::Fig3 => {
+            use crate::reproduce::fig3;
+            let summary = fig3::summary()?;
+            let bar = indicatif::ProgressBar::new(summary.len() as u64);
+            let mut cases = Vec::new();
+            for row in &summary {
+                let case = fig3::case(row)?;
+                fig3::write_case(dir, &case)?;
+                cases.push(case);
+                bar.inc(1);
+            }
+            bar.finish_and_clear();
+            fig3::write_panels(dir, &cases)?;
+            cases.iter().flat_map(|c| c.rows()).collect::<Vec<_>>()
+        }
+    };
+    let seconds = started.elapsed().as_secs_f64();
+    crate::reproduce::write_report(dir, &rows, seconds)?;
+    let failed = rows.iter().filter(|r| !r.pass).count();
+    println!(
+        "wrote {} ({} rows, {failed} failing, {seconds:.1} s)",
+        dir.join("report.md").display(),
+        rows.len()
+    );
+    if failed > 0 {
+        return Err(JobError::Solver(format!(
+            "{failed} comparisons outside their tolerance, see report.md"
+        )));
+    }
     Ok(())
 }
