@@ -174,7 +174,7 @@ impl Regime {
     pub fn of(lambda: f64) -> Self {
         if lambda < 0.1 {
             Self::BradleyLike
-        } else if lambda <= 10.0 {
+        } else if lambda <= 10.0 * (1.0 + 1e-9) {
             Self::Transition
         } else {
             Self::JkrType

@@ -8,6 +8,7 @@
 // chains would hide the stencil.
 #![allow(clippy::needless_range_loop)]
 
+pub mod config;
 pub mod plot;
 pub mod reference;
 pub mod reproduce;

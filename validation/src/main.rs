@@ -53,6 +53,13 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// Run the job described by a TOML file (quantities with units; optional sweep).
+    Run {
+        /// The configuration file (see `tabor example-config`).
+        file: PathBuf,
+    },
+    /// Print a commented configuration template.
+    ExampleConfig,
     /// Reproduce a figure of the paper against the authors' data (CSV, SVG, report.md).
     Reproduce {
         /// The figure (only fig3 so far).
@@ -179,11 +186,9 @@ impl Params {
     }
 }
 
-fn default_run() -> Result<(), JobError> {
-    let si = run::graphene_example();
-    let input = Input::from_si(si)?;
-    println!("tabor: graphene (Et = 340 N/m, nu = 0.165) over a 2 um-radius hole, 400 nm sphere, z0 = 1 nm, gamma = 0.2125 J/m2");
-    let (report, _) = run::pull_off(&input)?;
+/// Print the pull-off table for `input` and return the report.
+fn pull_off_table(input: &Input) -> Result<run::PullOffReport, JobError> {
+    let (report, _) = run::pull_off(input)?;
     let show = |v: Option<f64>| v.map_or("inf".to_string(), |v| format!("{v:.6}"));
     println!();
     println!("  Tabor parameter lambda     {:>14.6}", report.lambda);
@@ -204,6 +209,18 @@ fn default_run() -> Result<(), JobError> {
         report.pull_off_displacement_m.unwrap_or(f64::NAN) * 1e9
     );
     println!("  mesh points                {:>14}", report.mesh_points);
+    Ok(report)
+}
+
+fn print_pull_off(input: &Input) -> Result<(), JobError> {
+    pull_off_table(input).map(|_| ())
+}
+
+fn default_run() -> Result<(), JobError> {
+    let si = run::graphene_example();
+    let input = Input::from_si(si)?;
+    println!("tabor: graphene (Et = 340 N/m, nu = 0.165) over a 2 um-radius hole, 400 nm sphere, z0 = 1 nm, gamma = 0.2125 J/m2");
+    let report = pull_off_table(&input)?;
     let dir = PathBuf::from("tabor-out");
     std::fs::create_dir_all(&dir)
         .map_err(|e| JobError::Output(format!("{}: {e}", dir.display())))?;
@@ -257,6 +274,25 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             run::sweep_job(input.dimensionless, parameter, from, to, points, &out)
         }
         Some(Command::Reproduce { figure, out }) => run::reproduce_job(figure, &out),
+        Some(Command::ExampleConfig) => {
+            print!("{}", tabor_validation::config::EXAMPLE);
+            Ok(())
+        }
+        Some(Command::Run { file }) => {
+            let config = tabor_validation::config::Config::read(&file)?;
+            let input = config.input()?;
+            match &config.sweep {
+                Some(sweep) => run::sweep_job(
+                    input.dimensionless,
+                    sweep.swept()?,
+                    sweep.from,
+                    sweep.to,
+                    sweep.points,
+                    std::path::Path::new(&sweep.out),
+                ),
+                None => print_pull_off(&input),
+            }
+        }
         Some(Command::Macro {
             gamma,
             t_pre,

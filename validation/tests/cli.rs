@@ -134,3 +134,39 @@ fn bad_inputs_exit_2_with_a_named_parameter() {
         assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
     }
 }
+
+#[test]
+fn config_files_errors_exit_2_and_the_template_runs() {
+    let dir = std::env::temp_dir().join(format!("tabor-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let write = |name: &str, text: &str| {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path.display().to_string()
+    };
+    let cases: Vec<(String, &str)> = vec![
+        (write("unit.toml", "et = \"340 N/m\"\ngamma = \"0.2 J/m2\"\nrs = \"4 furlong\"\nrf = \"2 um\"\nz0 = \"1 nm\"\n"), "unknown unit `furlong`"),
+        (write("number.toml", "et = \"abc N/m\"\n"), "`abc` is not a number"),
+        (write("malformed.toml", "et = [1,\n"), "malformed.toml"),
+        (write("field.toml", "lambda_e = 1.0\nrf_bar = 100\ncolour = 3\n"), "unknown field `colour`"),
+        (write("missing.toml", "et = \"340 N/m\"\n"), "gamma is required"),
+        (write("nu.toml", "lambda_e = 1.0\nrf_bar = 100\nnu = 0.5\n"), "nu = 0.5 is outside (-1, 0.5)"),
+        (write("sweep.toml", "lambda_e = 1.0\nrf_bar = 100\n[sweep]\nparameter = \"gamma\"\nfrom = 1\nto = 2\npoints = 3\nout = \"x.csv\"\n"), "sweep.parameter"),
+        (dir.join("absent.toml").display().to_string(), "absent.toml"),
+    ];
+    for (path, message) in &cases {
+        let (code, _, err) = tabor(&["run", path]);
+        assert_eq!(code, 2, "{path}: {err}");
+        assert!(
+            err.contains(message),
+            "{path}: expected `{message}` in `{err}`"
+        );
+        assert!(!err.contains("panicked"));
+    }
+    let (code, template, _) = tabor(&["example-config"]);
+    assert_eq!(code, 0);
+    let path = write("template.toml", &template);
+    let (code, out, err) = tabor(&["run", &path]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("F_c / (pi gamma R_s)"), "{out}");
+}
