@@ -11,7 +11,7 @@ use tabor_framework::continuation::StepControl;
 use tabor_framework::linalg::{LinearAlgebra, LinearSolver};
 use tabor_framework::newton::{self, NewtonOptions, NonlinearSystem};
 use tabor_framework::prelude::*;
-use tabor_framework::testing::Bratu;
+use tabor_framework::testing::{at_zero, Bratu};
 use tabor_models::micro::{param, Micro};
 use tabor_models::traction::Lj39;
 
@@ -91,15 +91,7 @@ fn unreachable_location() -> tabor_framework::error::ColumnLocation {
 
 fn bratu_arclength(c: &mut Criterion) {
     // 8000 unknowns: 2666 intervals × 3 states (u, u', ∫u) + λ.
-    let mesh = Mesh::uniform(0.0, 1.0, 2666).unwrap();
-    let mut problem = BvpProblem::new(Bratu, Scheme::Collocation, mesh).unwrap();
-    problem.set("lambda", 0.0).unwrap();
-    let start = problem
-        .solve(
-            &Guess::Function(&|_| vec![0.0, 0.0]),
-            &NewtonOptions::default(),
-        )
-        .unwrap();
+    let (problem, start) = at_zero(Bratu, Scheme::Collocation, 2666, "lambda").unwrap();
     let options = ContinuationOptions {
         step: StepControl {
             initial: 0.1,

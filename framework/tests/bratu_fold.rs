@@ -5,20 +5,12 @@
 use tabor_framework::continuation::Location;
 use tabor_framework::observe::OnPoint;
 use tabor_framework::prelude::*;
-use tabor_framework::testing::{Bratu, BRATU_FOLD};
+use tabor_framework::testing::{at_zero, Bratu, BRATU_FOLD};
 
 const FOLD_RTOL: f64 = 1e-9; // issue target
 
 fn located_fold(scheme: Scheme, intervals: usize) -> (f64, Branch, f64) {
-    let mesh = Mesh::uniform(0.0, 1.0, intervals).unwrap();
-    let mut problem = BvpProblem::new(Bratu, scheme, mesh).unwrap();
-    problem.set("lambda", 0.0).unwrap();
-    let start = problem
-        .solve(
-            &Guess::Function(&|_| vec![0.0, 0.0]),
-            &NewtonOptions::default(),
-        )
-        .unwrap();
+    let (problem, start) = at_zero(Bratu, scheme, intervals, "lambda").unwrap();
     let options = ContinuationOptions {
         step: tabor_framework::continuation::StepControl {
             initial: 0.1,

@@ -6,7 +6,9 @@ mod bratu;
 mod gelfand;
 mod jacobian_check;
 pub mod manufactured;
+mod start;
 
 pub use bratu::{Bratu, BRATU_FOLD};
 pub use gelfand::Gelfand;
 pub use jacobian_check::check_jacobian;
+pub use start::at_zero;
