@@ -3,7 +3,7 @@
 //! dimensionless (`lambda_e`, `rf_bar`, …), and an optional sweep.
 
 use serde::Deserialize;
-use tabor_models::tabor::{Dimensionless, SiInput};
+use tabor_models::tabor::SiInput;
 
 use crate::run::{Input, JobError, Swept};
 
@@ -134,16 +134,14 @@ impl Config {
     pub fn input(&self) -> Result<Input, JobError> {
         let nu = self.nu.unwrap_or(0.165);
         if let Some(lambda_e) = self.lambda_e {
-            let rf_bar = self
-                .rf_bar
-                .ok_or_else(|| JobError::Input("rf_bar is required with lambda_e".into()))?;
-            return Input::from_dimensionless(Dimensionless {
+            return Input::from_lambdas(
                 lambda_e,
-                lambda_t: self.lambda_t.unwrap_or(f64::INFINITY),
-                lambda_p: self.lambda_p.unwrap_or(f64::INFINITY),
-                rf_bar,
+                self.lambda_t,
+                self.lambda_p,
+                self.rf_bar,
                 nu,
-            });
+                ("rf_bar", "lambda_e"),
+            );
         }
         let need =
             |v: &Option<String>, name: &str, units: &[(&str, f64)]| -> Result<f64, JobError> {

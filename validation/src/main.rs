@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
-use tabor_models::tabor::{Dimensionless, SiInput};
+use tabor_models::tabor::SiInput;
 use tabor_validation::run::{self, Input, JobError};
 
 #[derive(Parser)]
@@ -155,16 +155,14 @@ struct Params {
 impl Params {
     fn input(&self) -> Result<Input, JobError> {
         if let Some(lambda_e) = self.lambda_e {
-            let rf_bar = self
-                .rf_bar
-                .ok_or_else(|| JobError::Input("--rf-bar is required with --lambda-e".into()))?;
-            return Input::from_dimensionless(Dimensionless {
+            return Input::from_lambdas(
                 lambda_e,
-                lambda_t: self.lambda_t.unwrap_or(f64::INFINITY),
-                lambda_p: self.lambda_p.unwrap_or(f64::INFINITY),
-                rf_bar,
-                nu: self.nu,
-            });
+                self.lambda_t,
+                self.lambda_p,
+                self.rf_bar,
+                self.nu,
+                ("--rf-bar", "--lambda-e"),
+            );
         }
         let need = |v: Option<f64>, name: &str| {
             v.ok_or_else(|| {

@@ -96,6 +96,30 @@ impl Input {
         })
     }
 
+    /// From λ_E and optional λ_T, λ_p (absent: infinite) and 𝓡_f, whose
+    /// absence is reported under the name the user knows (`--rf-bar`, `rf_bar`).
+    ///
+    /// # Errors
+    /// [`JobError::Input`] for a missing 𝓡_f or a value out of range.
+    pub fn from_lambdas(
+        lambda_e: f64,
+        lambda_t: Option<f64>,
+        lambda_p: Option<f64>,
+        rf_bar: Option<f64>,
+        nu: f64,
+        names: (&str, &str),
+    ) -> Result<Self, JobError> {
+        let rf_bar = rf_bar
+            .ok_or_else(|| JobError::Input(format!("{} is required with {}", names.0, names.1)))?;
+        Self::from_dimensionless(Dimensionless {
+            lambda_e,
+            lambda_t: lambda_t.unwrap_or(f64::INFINITY),
+            lambda_p: lambda_p.unwrap_or(f64::INFINITY),
+            rf_bar,
+            nu,
+        })
+    }
+
     fn problem(&self) -> Result<MicroProblem<Lj39>, JobError> {
         Ok(MicroProblem::rescaled(
             Lj39,
