@@ -1,5 +1,6 @@
 //! Natural-parameter continuation: step the parameter, correct with Newton
-//! from the secant-extrapolated previous solution. It cannot pass a fold;
+//! from the secant-extrapolated previous solution, halving the step on a
+//! failure and growing it back after successes. It cannot pass a fold;
 //! use [`crate::continuation::Palc`] for that.
 
 use super::branch::{Branch, BranchPoint, ContinuationError, StopReason};
@@ -90,6 +91,8 @@ impl Natural {
                         || point.parameter > options.bounds.parameter_max;
                     branch.points.push(point);
                     previous = Some(std::mem::replace(&mut current, next));
+                    // After a halving, grow back towards the requested step.
+                    ds = (ds * 1.5).min(options.step.initial);
                     if out_of_bounds {
                         branch.stop = Some(StopReason::ParameterBound);
                         observer.on_finish(&branch);
