@@ -42,3 +42,29 @@ fn finite_differences_meet_closed_form_at_lambda_1_and_3() {
         assert!(e < BRATU_TOL, "lambda = {lambda}: error {e:e}");
     }
 }
+
+#[test]
+fn no_solution_beyond_the_fold_is_a_diagnosed_newton_error() {
+    // λ = 4 > λ* has no solution: Newton must fail with its report, not panic.
+    let mesh = Mesh::uniform(0.0, 1.0, 50).unwrap();
+    let mut problem = BvpProblem::new(Bratu, Scheme::Collocation, mesh).unwrap();
+    problem.set("lambda", 4.0).unwrap();
+    let err = problem
+        .solve(
+            &Guess::Function(&|_| vec![0.0, 0.0]),
+            &NewtonOptions::default(),
+        )
+        .unwrap_err();
+    let SolveError::Newton(newton) = err else {
+        panic!("expected a Newton error, got {err}")
+    };
+    let report = newton.report();
+    assert!(report.iterations >= 1);
+    assert!(report.failure.is_some());
+    assert!(report.worst_row.is_some());
+    assert_eq!(report.last_iterate.len(), 51 * 3);
+    assert!(
+        !report.residual_norms.is_empty() && report.residual_norms.iter().all(|r| r.is_finite())
+    );
+    assert!(newton.to_string().starts_with("Newton did not converge"));
+}
