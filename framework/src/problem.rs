@@ -236,7 +236,7 @@ impl<M: Model> BvpProblem<M> {
                             expected: m,
                         });
                     }
-                    values.extend(s.at(x));
+                    values.extend(self.interpolate(s, x));
                 }
                 Guess::Values(v) => {
                     if v.len() != m * self.mesh.nodes().len() {
@@ -250,6 +250,32 @@ impl<M: Model> BvpProblem<M> {
             }
         }
         Ok(values)
+    }
+
+    /// All states of `solution` at `x` by the C¹ cubic Hermite interpolant
+    /// (slopes from this problem's right-hand side): fourth-order accurate,
+    /// so a solution moved to a refined mesh stays a good Newton start even
+    /// across sharp layers. Falls back to linear interpolation where the
+    /// right-hand side is not finite.
+    fn interpolate(&self, solution: &Solution, x: f64) -> Vec<f64> {
+        let m = solution.states;
+        let nodes = solution.mesh.nodes();
+        let i = solution.mesh.locate(x);
+        let (ya, yb) = (
+            &solution.values[i * m..(i + 1) * m],
+            &solution.values[(i + 1) * m..(i + 2) * m],
+        );
+        let (mut fa, mut fb) = (vec![0.0; m], vec![0.0; m]);
+        self.model.rhs(nodes[i], ya, &solution.params, &mut fa);
+        self.model.rhs(nodes[i + 1], yb, &solution.params, &mut fb);
+        if fa.iter().chain(&fb).any(|v| !v.is_finite()) {
+            return solution.at(x);
+        }
+        let h = nodes[i + 1] - nodes[i];
+        let t = ((x - nodes[i]) / h).clamp(0.0, 1.0);
+        let (mut y, mut dy) = (vec![0.0; m], vec![0.0; m]);
+        crate::discretise::hermite(ya, yb, &fa, &fb, h, t, &mut y, &mut dy);
+        y
     }
 
     /// The unknown vector (nodal values, then the given active parameters).

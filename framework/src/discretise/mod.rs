@@ -20,6 +20,7 @@
 mod collocation;
 mod fd;
 
+pub(crate) use collocation::hermite;
 pub use collocation::residual_estimate;
 
 use crate::model::Model;

@@ -18,7 +18,9 @@
 //! Parameters: `adhesion` a (λ_E² in the rescaled form, Γ𝓡_s² in the
 //! five-parameter form), `pretension` T (T_ψ = λ_E²/λ_T, or 𝒯_pre), `pressure`
 //! p (p_ψ or P), `delta` Δ, `nu`, `compatibility` c (1, or 1/𝓡_s²) and the
-//! homotopy tension `homotopy` h (0 in every physical solution).
+//! homotopy parameter `homotopy` s, which adds the edge tension `h = eˢ − 1`
+//! (s = 0 in every physical solution; the exponential lets one continuation
+//! span the decades from a nearly rigid membrane to the real one).
 //! Integrals: the force `𝓕 = 2∫ t(G) R dR` (4.13, in units of πγR_s) and the
 //! adhesion energy `2∫ U(G) R dR` (in units of πγa_*², Fig 5d).
 
@@ -40,7 +42,7 @@ pub mod param {
     pub const NU: usize = 4;
     /// Compatibility factor c.
     pub const COMPATIBILITY: usize = 5;
-    /// Homotopy tension h.
+    /// Homotopy parameter s (added edge tension eˢ − 1).
     pub const HOMOTOPY: usize = 6;
 }
 
@@ -111,7 +113,7 @@ impl<L: TractionLaw> Model for Micro<L> {
         res[1] = ya[3];
         res[2] = yb[0];
         res[3] = one_minus_nu * yb[2] + yb[3] * self.rf
-            - one_minus_nu * (p[param::PRETENSION] + p[param::HOMOTOPY]);
+            - one_minus_nu * (p[param::PRETENSION] + p[param::HOMOTOPY].exp() - 1.0);
     }
 
     fn state_names(&self) -> Vec<String> {

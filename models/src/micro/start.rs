@@ -2,66 +2,33 @@
 //!
 //! A rough guess does not converge for a slack membrane: with little tension
 //! Newton drives the gap through zero. Instead the membrane is first solved
-//! nearly rigid, under a large artificial edge tension `h` (the `homotopy`
-//! parameter), and `h` is then lowered geometrically to zero, each solve
-//! warm-started from the last; a failed step is retried with a gentler ratio.
+//! nearly rigid, under a large artificial edge tension `h = eˢ − 1` (the
+//! `homotopy` parameter `s`), and `s` is then lowered to zero in steps,
+//! each solve warm-started from the last, halving the step on a failure.
 //!
-//! With strong adhesion the tension path of a pressed-in membrane can meet a
-//! fold (it snaps around the sphere as it softens); the retraction then
-//! starts instead from the far, weakly loaded membrane and follows the
-//! approach branch through jump-in and jump-out (see `pulloff.rs`).
+//! With strong adhesion that path meets folds (the membrane snaps around the
+//! sphere as it softens); then it is followed through them by
+//! pseudo-arclength continuation in `s`, and the last two points, which
+//! bracket `s = 0`, start the final solve.
 
+use tabor_framework::continuation::{Bounds, Direction, Folds, StepControl};
+use tabor_framework::observe::OnPoint;
 use tabor_framework::prelude::*;
 
 use super::model::{param, Micro};
 use crate::error::ModelError;
 use crate::traction::TractionLaw;
 
-/// Ratio by which the homotopy tension is lowered per step (retries go gentler).
-const LOWERING: f64 = 0.15;
-
-/// Lower parameter `name` geometrically from its current value to `target`
-/// (`target = 0` is set once the value is below `floor`), warm-starting
-/// each solve; a failed step is retried with a ratio closer to one.
-fn geometric_path<L: TractionLaw>(
-    problem: &mut BvpProblem<Micro<L>>,
-    name: &str,
-    target: f64,
-    floor: f64,
-    mut solution: Solution,
-    options: &NewtonOptions,
-) -> Result<Solution, ModelError> {
-    let mut value = problem.get(name)?;
-    let base = LOWERING;
-    let mut ratio = base;
-    while value != target {
-        let mut next = value * ratio;
-        if next <= target.max(floor) {
-            next = target;
-        }
-        problem.set(name, next)?;
-        match problem.solve(&Guess::Solution(&solution), options) {
-            Ok(s) => {
-                solution = s;
-                value = next;
-                ratio = (ratio * ratio.sqrt()).max(base);
-            }
-            Err(e) if (ratio - 1.0).abs() < 0.05 => {
-                problem.set(name, value)?;
-                return Err(e.into());
-            }
-            Err(_) => ratio = ratio.sqrt(),
-        }
-    }
-    Ok(solution)
-}
+/// Step in `s` (ln of the tension) of the first attempt; failures halve it.
+const STEP: f64 = 1.5;
+/// Smallest step before switching to pseudo-arclength.
+const MIN_STEP: f64 = 0.02;
 
 /// Solve `problem` (with its current parameters) from a flat membrane by the
 /// tension homotopy; the result has `homotopy = 0`.
 ///
 /// # Errors
-/// [`ModelError::Solve`] with the Newton diagnostics if even the gentlest
-/// homotopy step fails.
+/// [`ModelError`] with the Newton or continuation diagnostics.
 pub fn solve_from_flat<L: TractionLaw>(
     problem: &mut BvpProblem<Micro<L>>,
     options: &NewtonOptions,
@@ -69,16 +36,73 @@ pub fn solve_from_flat<L: TractionLaw>(
     let values = problem.parameter_values().to_vec();
     let scale = 1.0 + values[param::ADHESION] + values[param::PRESSURE] * problem.mesh.domain().1;
     let tension = values[param::PRETENSION];
-    let h = 1e3 * scale;
-    problem.set("homotopy", h)?;
-    let flat = move |_r: f64| vec![0.0, 0.0, tension + h, 0.0];
-    let solution = problem.solve(&Guess::Function(&flat), options)?;
-    geometric_path(
-        problem,
-        "homotopy",
-        0.0,
-        1e-10 * (tension + scale),
-        solution,
-        options,
-    )
+    let h0 = 1e3 * scale;
+    let s0 = h0.ln_1p();
+    problem.set("homotopy", s0)?;
+    let flat = move |_r: f64| vec![0.0, 0.0, tension + h0, 0.0];
+    let mut solution = problem.solve(&Guess::Function(&flat), options)?;
+    let (mut s, mut step) = (s0, STEP);
+    while s > 0.0 {
+        let next = (s - step).max(0.0);
+        problem.set("homotopy", next)?;
+        match problem.solve(&Guess::Solution(&solution), options) {
+            Ok(found) => {
+                solution = found;
+                s = next;
+                step = (step * 1.5).min(STEP);
+            }
+            Err(_) if step > MIN_STEP => step *= 0.5,
+            Err(_) => {
+                problem.set_values(&solution.params);
+                return through_folds(problem, solution, options);
+            }
+        }
+    }
+    Ok(solution)
+}
+
+/// Lower `s` to zero by pseudo-arclength continuation (through the snap
+/// folds), then solve exactly at zero from the two points that bracket it.
+fn through_folds<L: TractionLaw>(
+    problem: &mut BvpProblem<Micro<L>>,
+    start: Solution,
+    options: &NewtonOptions,
+) -> Result<Solution, ModelError> {
+    let continuation = ContinuationOptions {
+        step: StepControl {
+            initial: 0.05,
+            max: 0.5,
+            ..Default::default()
+        },
+        bounds: Bounds {
+            parameter_min: 0.0,
+            ..Default::default()
+        },
+        direction: Direction::Decreasing,
+        folds: Folds::Ignore,
+        max_steps: 5000,
+        newton: NewtonOptions {
+            max_iterations: 16,
+            ..options.clone()
+        },
+        ..Default::default()
+    };
+    let (mut before, mut after) = (start.clone(), start.clone());
+    let mut keep = OnPoint(|_: &BranchPoint, s: &Solution| {
+        before = std::mem::replace(&mut after, s.clone());
+        Flow::Continue
+    });
+    Palc.run(problem, &start, "homotopy", &continuation, &mut keep)
+        .map_err(|e| ModelError::Continuation(Box::new(e)))?;
+    let s = |x: &Solution| x.params[param::HOMOTOPY];
+    let t = (s(&before) / (s(&before) - s(&after))).clamp(0.0, 1.0);
+    let guess: Vec<f64> = before
+        .values
+        .iter()
+        .zip(&after.values)
+        .map(|(b, a)| b + t * (a - b))
+        .collect();
+    problem.set_values(&after.params);
+    problem.set("homotopy", 0.0)?;
+    Ok(problem.solve(&Guess::Values(&guess), options)?)
 }
