@@ -12,7 +12,7 @@ use tabor_framework::linalg::{LinearAlgebra, LinearSolver};
 use tabor_framework::newton::{self, NewtonOptions, NonlinearSystem};
 use tabor_framework::prelude::*;
 use tabor_framework::testing::{at_zero, Bratu};
-use tabor_models::micro::{param, Micro};
+use tabor_models::micro::{param, Geometry, Micro};
 use tabor_models::traction::Lj39;
 
 /// The two-field membrane (W, Ψ as W, W', N, N' plus the force integral) at
@@ -21,7 +21,8 @@ fn membrane(n: usize) -> (BvpProblem<Micro<Lj39>>, Vec<f64>) {
     let model = Micro {
         law: Lj39,
         rf: 100.0,
-        start: [1.0, 0.0, 0.0, 5.0, 0.165, 1.0, 1.0],
+        start: [1.0, 0.0, 0.0, 5.0, 0.165, 1.0, 1.0, 0.0],
+        geometry: Geometry::Disc,
     };
     let mesh = Mesh::uniform(0.0, 100.0, n).unwrap();
     let problem = BvpProblem::new(model, Scheme::Collocation, mesh).unwrap();

@@ -72,6 +72,12 @@ pub enum ModelError {
     /// A continuation failed; the branch so far is kept.
     #[error(transparent)]
     Continuation(#[from] Box<tabor_framework::continuation::ContinuationError>),
+    /// The split geometry needs a contact line, and there is none.
+    #[error("no contact line at delta = {delta}: the sphere does not reach the cut gap 3^(1/6)")]
+    NoContact {
+        /// The displacement asked for.
+        delta: f64,
+    },
     /// No pull-off point was found on the branch.
     #[error("no force maximum found on the retraction branch up to delta = {delta_reached}")]
     NoPullOff {

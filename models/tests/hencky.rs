@@ -6,7 +6,7 @@
 
 use tabor_framework::prelude::*;
 use tabor_models::hencky::Hencky;
-use tabor_models::micro::{solve_from_flat, Micro};
+use tabor_models::micro::{solve_from_flat, Geometry, Micro};
 use tabor_models::traction::Lj39;
 
 const HENCKY_RTOL: f64 = 1e-8;
@@ -18,7 +18,8 @@ fn bulge(nu: f64, pressure: f64, pretension: f64, intervals: usize) -> f64 {
     let model = Micro {
         law: Lj39,
         rf,
-        start: [0.0, pretension, pressure, FAR, nu, 1.0, 0.0],
+        start: [0.0, pretension, pressure, FAR, nu, 1.0, 0.0, 0.0],
+        geometry: Geometry::Disc,
     };
     let mesh = Mesh::uniform(0.0, rf, intervals).unwrap();
     let mut problem = BvpProblem::new(model, Scheme::Collocation, mesh).unwrap();

@@ -1,9 +1,10 @@
 //! The micro model: pull-off against the independently converged value,
-//! five-parameter vs rescaled form, Jacobians vs finite differences.
+//! five-parameter vs rescaled form, the split (contact-tracking) geometry
+//! against the disc, Jacobians vs finite differences.
 
 use tabor_framework::prelude::*;
 use tabor_framework::testing::check_jacobian;
-use tabor_models::micro::{param, MicroProblem};
+use tabor_models::micro::{param, Geometry, MicroProblem, SPLIT_LAMBDA};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::{Lj39, Morse};
 
@@ -116,4 +117,107 @@ fn jacobian_matches_finite_differences_for_every_law() {
     }
     check(Lj39);
     check(Morse::new(0.7).unwrap());
+}
+
+#[test]
+fn split_geometry_jacobian_matches_finite_differences() {
+    let mut problem =
+        MicroProblem::rescaled(Lj39, &dimensionless(20.0, 10.0), 0.5, Scheme::Collocation)
+            .unwrap()
+            .problem;
+    problem.set("pretension", 0.3).unwrap();
+    problem.free("delta").unwrap();
+    problem.prescribe("force", 1.0).unwrap();
+    let active = problem.free_parameters().to_vec();
+    let system = problem.discretised(&active);
+    let nodes = problem.mesh.nodes().to_vec();
+    let m = problem.model().states();
+    let mut u = Vec::new();
+    for (i, &x) in nodes.iter().enumerate() {
+        let wiggle = 0.01 * (i % 3) as f64;
+        u.extend_from_slice(&[
+            0.2 + wiggle,
+            -0.04 * x,
+            0.5 + 0.01 * x,
+            -0.002,
+            0.1 * (1.0 - x) + wiggle,
+            -0.03,
+            0.6 - 0.01 * x,
+            0.001,
+            0.1 * x,
+            0.05 * x,
+        ]);
+    }
+    assert_eq!(u.len(), nodes.len() * m);
+    u.extend_from_slice(&[2.0, 1.3]); // contact radius, delta
+    let err = check_jacobian(&system, &u);
+    assert!(err < 1e-6, "{err:e}");
+}
+
+#[test]
+fn split_and_disc_geometries_agree_at_lambda_e_10() {
+    // Two discretisations of the same membrane: the disc's fixed mesh (here
+    // at half the default spacing) and the split geometry that follows the
+    // contact line. Both converge like h⁴; they must agree to the 1e-6
+    // target of the issue.
+    let split = MicroProblem::rescaled(
+        Lj39,
+        &dimensionless(SPLIT_LAMBDA, 100.0),
+        0.05,
+        Scheme::Collocation,
+    )
+    .unwrap();
+    assert_eq!(split.geometry(), Geometry::Split);
+    let disc = split.with_geometry(Geometry::Disc, 0.025).unwrap();
+    let (fs, fd) = (
+        split.pull_off(&mut ()).unwrap(),
+        disc.pull_off(&mut ()).unwrap(),
+    );
+    eprintln!(
+        "split {:.9} ± {:.1e} ({} nodes), disc {:.9} ± {:.1e} ({} nodes)",
+        fs.f_c, fs.f_c_error, fs.mesh_points, fd.f_c, fd.f_c_error, fd.mesh_points
+    );
+    assert!((fs.f_c - fd.f_c).abs() < 1e-6 * fd.f_c);
+    assert!((fs.h_c - fd.h_c).abs() < 1e-3 * fd.h_c);
+    // The split mesh is far smaller.
+    assert!(fs.mesh_points * 4 < fd.mesh_points);
+    // Its contact radius at pull-off is the cut, where G = 3^(1/6).
+    let a = fs.solution.parameter("contact").unwrap();
+    assert!(a > 1.0 && a < 10.0, "a = {a}");
+}
+
+#[test]
+fn split_geometry_mesh_convergence() {
+    // F_c at λ_E = 100 on the default split mesh refined uniformly (every
+    // interval halved, twice): the differences fall like h⁴ (collocation),
+    // and the default's two-mesh error estimate is the size of its true
+    // error (against the finest value).
+    let base = MicroProblem::rescaled(
+        Lj39,
+        &dimensionless(100.0, 100.0),
+        0.05,
+        Scheme::Collocation,
+    )
+    .unwrap();
+    let mut runs = Vec::new();
+    let mut problem = base.clone();
+    for _ in 0..3 {
+        runs.push(problem.pull_off(&mut ()).unwrap());
+        problem.problem.mesh = problem.problem.mesh.halved();
+    }
+    let fc: Vec<f64> = runs.iter().map(|p| p.f_c).collect();
+    let (d1, d2) = ((fc[0] - fc[1]).abs(), (fc[1] - fc[2]).abs());
+    let order = (d1 / d2).log2();
+    eprintln!(
+        "F_c {fc:?} on {:?} nodes, observed order {order:.2}",
+        runs.iter().map(|p| p.mesh_points).collect::<Vec<_>>()
+    );
+    assert!((3.5..=4.7).contains(&order), "order {order}");
+    let error = (fc[0] - fc[2]).abs();
+    let estimate = runs[0].f_c_error;
+    assert!(
+        error < 2.0 * estimate && estimate < 4.0 * error,
+        "error {error:e}, estimate {estimate:e}"
+    );
+    assert!(estimate < 1e-6 * fc[0]);
 }

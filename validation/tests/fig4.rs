@@ -31,7 +31,8 @@ fn fig4a_pull_off_forces() {
         table.column("lambda_E").unwrap(),
         table.column("F_c").unwrap(),
     );
-    for target in [0.01, 0.1, 1.0] {
+    // 10 and 100 run on the split (contact-tracking) geometry.
+    for target in [0.01, 0.1, 1.0, 10.0, 100.0] {
         let i = le
             .iter()
             .position(|v| (v / target - 1.0).abs() < 1e-6)
@@ -123,4 +124,80 @@ fn fig4a_sweep_by_warm_started_fold_solves() {
         "{} vs {cold}",
         points[2].pull_off.f_c
     );
+}
+
+#[test]
+fn fig4a_large_lambda_e_sweep_on_the_split_geometry() {
+    let table = Table::read("fig4a_Fc_vs_lambdaE_Rf_100_Rs_20.csv").unwrap();
+    let (le, fc) = (
+        table.column("lambda_E").unwrap(),
+        table.column("F_c").unwrap(),
+    );
+    let inputs: Vec<Dimensionless> = [1.0, 1.2, 1.4, 1.6, 1.8, 2.0]
+        .iter()
+        .map(|e: &f64| Dimensionless {
+            lambda_e: 10f64.powf(*e),
+            lambda_t: f64::INFINITY,
+            lambda_p: f64::INFINITY,
+            rf_bar: 100.0,
+            nu: 0.165,
+        })
+        .collect();
+    let points =
+        tabor_models::micro::sweep(&Lj39, &inputs, 0.05, Scheme::Collocation, |_| true).unwrap();
+    for p in &points {
+        let i = le
+            .iter()
+            .position(|v| (v / p.input.lambda_e - 1.0).abs() < 1e-6)
+            .unwrap();
+        let rel = (p.pull_off.f_c - fc[i]).abs() / fc[i];
+        eprintln!(
+            "lambda_E = {:.4}: F_c {:.7} ± {:.1e} ({:.7}), rel {rel:.1e}, warm {}, {} nodes",
+            p.input.lambda_e,
+            p.pull_off.f_c,
+            p.pull_off.f_c_error,
+            fc[i],
+            p.warm,
+            p.pull_off.mesh_points
+        );
+        assert!(rel < FC_RTOL);
+        assert!(
+            p.pull_off.f_c_error < 1e-6,
+            "error estimate {}",
+            p.pull_off.f_c_error
+        );
+    }
+    assert!(points[1..].iter().all(|p| p.warm));
+}
+
+#[test]
+fn fig4c_retraction_curve_lambda_e_100() {
+    // The authors' F(H) on the attached branch up to their pull-off, against
+    // ours interpolated at their H. Their uniform n = 6000 puts their F about
+    // 2e-4 above converged values near the peak (METHOD_NOTES §9); 0.2 %.
+    let table = Table::read("fig4c_micro_FH_retract_lambdaE_100_Rf_100.csv").unwrap();
+    let (h, f) = (table.column("H").unwrap(), table.column("F").unwrap());
+    let peak = (1..h.len()).find(|&k| f[k] < f[k - 1]).unwrap();
+    let branch = problem(100.0, 100.0)
+        .retraction(None, true, &mut ())
+        .unwrap()
+        .branch;
+    let ours: Vec<(f64, f64)> = branch
+        .points
+        .iter()
+        .take_while(|p| p.tangent_parameter > 0.0)
+        .map(|p| (p.parameter - 1.0, p.outputs[0]))
+        .collect();
+    let mut worst: f64 = 0.0;
+    for k in 0..peak {
+        let j = ours.partition_point(|p| p.0 < h[k]);
+        if j == 0 || j >= ours.len() {
+            continue;
+        }
+        let t = (h[k] - ours[j - 1].0) / (ours[j].0 - ours[j - 1].0);
+        let interpolated = ours[j - 1].1 + t * (ours[j].1 - ours[j - 1].1);
+        worst = worst.max((interpolated - f[k]).abs() / f[k].abs().max(0.1));
+    }
+    eprintln!("fig4c lambda_E = 100: worst relative deviation {worst:.2e} over {peak} points");
+    assert!(worst < 2e-3, "{worst}");
 }

@@ -2,8 +2,9 @@
 //! macro (JKR-type) value F_c = 1 as λ_E grows, and the micro F–Δ curve
 //! approaches the macro one, compared as the authors plot them (Fig 4c):
 //! micro against H/λ = (Δ − 1)/λ, macro against Δ̄. Measured: the largest
-//! force gap along the attached branch falls from 0.085 (λ_E = 1) to 0.039
-//! (λ_E = 10); λ_E = 100 is not yet reachable by the micro start (see README).
+//! force gap along the attached branch falls from 0.094 (λ_E = 1) to 0.039
+//! (λ_E = 10) and 0.005 (λ_E = 100); the Fig 4c macro branch is taken to
+//! A = R̄_s/1.2 (see `macro_curve`).
 
 use tabor_framework::prelude::*;
 use tabor_models::jkr::{MacroInput, MacroProblem};
@@ -43,7 +44,10 @@ fn macro_curve(lambda_e: f64) -> (f64, Vec<(f64, f64)>) {
     };
     let problem = MacroProblem::new(input, 400).unwrap();
     let rs = problem.problem.model().inner.rs_bar;
-    let branch = problem.branch(rs / 2.7).unwrap();
+    // A_c/R̄_s grows with λ_E (0.16 at λ_E = 1, 0.54 at 100), past the
+    // script's A_max = R̄_s/2.7 for Fig 4c; their λ_E = 100 data reach the
+    // peak, so their run went further. We take Fig 6c's R̄_s/1.2.
+    let branch = problem.branch(rs / 1.2).unwrap();
     let curve = branch
         .points
         .iter()
@@ -72,17 +76,31 @@ fn deviation(micro: &[(f64, f64)], macro_curve: &[(f64, f64)]) -> f64 {
 #[test]
 fn micro_approaches_macro_as_lambda_e_grows() {
     let (fc_macro_1, macro_1) = macro_curve(1.0);
-    let (fc_macro_10, macro_10) = macro_curve(10.0);
-    assert!((fc_macro_1 - 1.0).abs() < 1e-6 && (fc_macro_10 - 1.0).abs() < 1e-6);
+    let (fc_macro_100, macro_100) = macro_curve(100.0);
+    assert!((fc_macro_1 - 1.0).abs() < 1e-6 && (fc_macro_100 - 1.0).abs() < 1e-6);
     let (fc_1, micro_1) = micro(1.0);
-    let (fc_10, micro_10) = micro(10.0);
-    let (dev_1, dev_10) = (
+    let (fc_10, _) = micro(10.0);
+    let (fc_100, micro_100) = micro(100.0);
+    let (fc_1000, _) = micro(1000.0);
+    let (dev_1, dev_100) = (
         deviation(&micro_1, &macro_1),
-        deviation(&micro_10, &macro_10),
+        deviation(&micro_100, &macro_100),
     );
-    eprintln!("F_c micro {fc_1:.6} (lambda_E = 1), {fc_10:.6} (10); curve deviation {dev_1:.4}, {dev_10:.4}");
-    // F_c moves towards 1: the excess shrinks by more than a factor 4 from λ_E = 1 to 10.
-    assert!(fc_10 - 1.0 < (fc_1 - 1.0) / 4.0 && fc_10 > 1.0);
-    // The curves come together: the deviation at λ_E = 10 is below half of that at 1.
-    assert!(dev_10 < 0.5 * dev_1, "{dev_10} vs {dev_1}");
+    eprintln!(
+        "F_c micro {fc_1:.6} (lambda_E = 1), {fc_10:.6} (10), {fc_100:.6} (100), {fc_1000:.6} (1000); \
+         curve deviation {dev_1:.4} (1), {dev_100:.4} (100)"
+    );
+    // F_c moves towards 1 from above; the excess falls roughly like 1/λ_E
+    // (measured 0.30, 0.047, 0.0052, 0.0005): by more than 4× per decade.
+    for (a, b) in [(fc_1, fc_10), (fc_10, fc_100), (fc_100, fc_1000)] {
+        assert!(b > 1.0 && b - 1.0 < (a - 1.0) / 4.0, "{a} -> {b}");
+    }
+    // At λ_E = 100 the micro curve lies on the macro one: within 0.01 πγR_s
+    // of force along the attached branch, where the LJ contact line's
+    // finite width (~1/√λ of a contact radius ~√λ) shifts it by ~1/λ.
+    assert!(dev_100 < MACRO_MICRO_TOL, "{dev_100}");
+    assert!(dev_100 < 0.2 * dev_1, "{dev_100} vs {dev_1}");
 }
+
+/// Largest force gap allowed between the micro and macro curves at λ_E = 100.
+const MACRO_MICRO_TOL: f64 = 0.01;

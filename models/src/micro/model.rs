@@ -21,11 +21,15 @@
 //! homotopy parameter `homotopy` s, which adds the edge tension `h = eˢ − 1`
 //! (s = 0 in every physical solution; the exponential lets one continuation
 //! span the decades from a nearly rigid membrane to the real one).
+//! Parameter `contact` is the contact radius `a`, an unknown of the
+//! [`Geometry::Split`] layout (see [`super::split`]); the disc ignores it.
 //! Integrals: the force `𝓕 = 2∫ t(G) R dR` (4.13, in units of πγR_s) and the
 //! adhesion energy `2∫ U(G) R dR` (in units of πγa_*², Fig 5d).
 
 use tabor_framework::{Model, Parameter, Scalar};
 
+use super::equations::{integrands, membrane};
+use super::split;
 use crate::traction::TractionLaw;
 
 /// Index of each parameter in [`Micro::parameters`].
@@ -44,6 +48,18 @@ pub mod param {
     pub const COMPATIBILITY: usize = 5;
     /// Homotopy parameter s (added edge tension eˢ − 1).
     pub const HOMOTOPY: usize = 6;
+    /// Contact radius a (unknown of the split geometry).
+    pub const CONTACT: usize = 7;
+}
+
+/// How the membrane's radius is laid out on the computational interval.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub enum Geometry {
+    /// `0 ≤ R ≤ 𝓡_f` directly, states `(W, W', N, N')`.
+    Disc,
+    /// Cut at the contact line `R = a` and both sides mapped onto `[0, 1]`,
+    /// states `(W, W', N, N')` inside then outside (see [`super::split`]).
+    Split,
 }
 
 /// The micro model with traction law `L` on `0 ≤ R ≤ 𝓡_f`.
@@ -54,24 +70,51 @@ pub struct Micro<L> {
     /// Membrane radius 𝓡_f.
     pub rf: f64,
     /// Starting parameter values (see the module docs).
-    pub start: [f64; 7],
+    pub start: [f64; 8],
+    /// Layout of the radius.
+    pub geometry: Geometry,
 }
 
 impl<L: TractionLaw> Micro<L> {
-    /// Gap `G = Δ + R²/2 − W`.
-    #[inline]
-    pub fn gap<D: Scalar>(r: f64, w: D, delta: D) -> D {
-        delta + 0.5 * r * r - w
+    /// The membrane `(R, W)` of a solution at its mesh nodes, in increasing `R`
+    /// (both sides of the split geometry joined at the contact line).
+    pub fn profile(&self, solution: &tabor_framework::problem::Solution) -> Vec<(f64, f64)> {
+        let x = solution.mesh.nodes();
+        let m = solution.values.len() / x.len();
+        let at = |i: usize, j: usize| solution.values[i * m + j];
+        match self.geometry {
+            Geometry::Disc => x.iter().enumerate().map(|(i, &r)| (r, at(i, 0))).collect(),
+            Geometry::Split => {
+                let a = solution.params[param::CONTACT];
+                let inside = x
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &xi)| (split::inner(xi, a).0, at(i, 0)));
+                let outside = x
+                    .iter()
+                    .enumerate()
+                    .rev()
+                    .skip(1)
+                    .map(|(i, &xi)| (split::outer(xi, a, self.rf).0, at(i, 4)));
+                inside.chain(outside).collect()
+            }
+        }
     }
 }
 
 impl<L: TractionLaw> Model for Micro<L> {
     fn states(&self) -> usize {
-        4
+        match self.geometry {
+            Geometry::Disc => 4,
+            Geometry::Split => 8,
+        }
     }
 
     fn domain(&self) -> (f64, f64) {
-        (0.0, self.rf)
+        match self.geometry {
+            Geometry::Disc => (0.0, self.rf),
+            Geometry::Split => (0.0, 1.0),
+        }
     }
 
     fn parameters(&self) -> Vec<Parameter> {
@@ -83,6 +126,7 @@ impl<L: TractionLaw> Model for Micro<L> {
             "nu",
             "compatibility",
             "homotopy",
+            "contact",
         ]
         .iter()
         .zip(self.start)
@@ -90,56 +134,89 @@ impl<L: TractionLaw> Model for Micro<L> {
         .collect()
     }
 
-    fn rhs<D: Scalar>(&self, r: f64, y: &[D], p: &[D], dy: &mut [D]) {
-        let (w, dw, n, dn) = (y[0], y[1], y[2], y[3]);
-        let g = Self::gap(r, w, p[param::DELTA]);
-        let q = p[param::PRESSURE] + p[param::ADHESION] * self.law.traction(g);
-        let c = p[param::COMPATIBILITY];
-        dy[0] = dw;
-        dy[2] = dn;
-        if r == 0.0 {
-            let d2w = -q / (n * 2.0);
-            dy[1] = d2w;
-            dy[3] = -c * d2w * d2w / 8.0;
-        } else {
-            dy[1] = -dw / r - dn * dw / n - q / n;
-            dy[3] = -dn * 3.0 / r - c * dw * dw / (2.0 * r * r);
+    fn rhs<D: Scalar>(&self, x: f64, y: &[D], p: &[D], dy: &mut [D]) {
+        match self.geometry {
+            Geometry::Disc => membrane(&self.law, x, x == 0.0, y, p, dy),
+            Geometry::Split => {
+                let a = p[param::CONTACT];
+                let (r, dr) = split::inner(x, a);
+                membrane(&self.law, r, x == 0.0, &y[..4], p, &mut dy[..4]);
+                let (r, dr_out) = split::outer(x, a, self.rf);
+                membrane(&self.law, r, false, &y[4..], p, &mut dy[4..]);
+                dy[..4].iter_mut().for_each(|d| *d *= dr);
+                dy[4..].iter_mut().for_each(|d| *d *= dr_out);
+            }
         }
     }
 
     fn boundary<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], res: &mut [D]) {
         let one_minus_nu = -p[param::NU] + 1.0;
-        res[0] = ya[1];
-        res[1] = ya[3];
-        res[2] = yb[0];
-        res[3] = one_minus_nu * yb[2] + yb[3] * self.rf
-            - one_minus_nu * (p[param::PRETENSION] + p[param::HOMOTOPY].exp() - 1.0);
+        let tension = p[param::PRETENSION] + p[param::HOMOTOPY].exp() - 1.0;
+        let (centre, edge) = match self.geometry {
+            Geometry::Disc => (ya, yb),
+            Geometry::Split => (ya, &ya[4..]),
+        };
+        res[0] = centre[1];
+        res[1] = centre[3];
+        res[2] = edge[0];
+        res[3] = one_minus_nu * edge[2] + edge[3] * self.rf - one_minus_nu * tension;
+        if self.geometry == Geometry::Split {
+            for j in 0..4 {
+                res[4 + j] = yb[j] - yb[4 + j];
+            }
+        }
     }
 
     fn state_names(&self) -> Vec<String> {
-        ["W", "dW", "N", "dN"].map(String::from).to_vec()
+        let names = ["W", "dW", "N", "dN"];
+        match self.geometry {
+            Geometry::Disc => names.map(String::from).to_vec(),
+            Geometry::Split => names
+                .iter()
+                .map(|n| format!("{n}_in"))
+                .chain(names.iter().map(|n| format!("{n}_out")))
+                .collect(),
+        }
     }
 
     fn integrals(&self) -> usize {
         2
     }
 
-    fn integrand<D: Scalar>(&self, r: f64, y: &[D], p: &[D], q: &mut [D]) {
-        let g = Self::gap(r, y[0], p[param::DELTA]);
-        q[0] = self.law.traction(g) * (2.0 * r);
-        q[1] = self.law.potential(g) * (2.0 * r);
+    fn integrand<D: Scalar>(&self, x: f64, y: &[D], p: &[D], q: &mut [D]) {
+        match self.geometry {
+            Geometry::Disc => integrands(&self.law, x, y, p, q),
+            Geometry::Split => {
+                let a = p[param::CONTACT];
+                let (mut qi, mut qo) = ([D::from(0.0); 2], [D::from(0.0); 2]);
+                let (r, dr) = split::inner(x, a);
+                integrands(&self.law, r, &y[..4], p, &mut qi);
+                let (r, dr_out) = split::outer(x, a, self.rf);
+                integrands(&self.law, r, &y[4..], p, &mut qo);
+                for j in 0..2 {
+                    q[j] = qi[j] * dr - qo[j] * dr_out;
+                }
+            }
+        }
     }
 
     fn outputs(&self) -> Vec<String> {
-        ["force", "adhesion_energy", "w_center", "gap_center"]
-            .map(String::from)
-            .to_vec()
+        let mut names = vec!["force", "adhesion_energy", "w_center", "gap_center"];
+        if self.geometry == Geometry::Split {
+            names.extend(["contact_radius", "contact_gap"]);
+        }
+        names.into_iter().map(String::from).collect()
     }
 
-    fn output<D: Scalar>(&self, ya: &[D], _yb: &[D], p: &[D], integrals: &[D], o: &mut [D]) {
+    fn output<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], integrals: &[D], o: &mut [D]) {
         o[0] = integrals[0];
         o[1] = integrals[1];
         o[2] = ya[0];
         o[3] = p[param::DELTA] - ya[0];
+        if self.geometry == Geometry::Split {
+            let a = p[param::CONTACT];
+            o[4] = a;
+            o[5] = p[param::DELTA] + a * a * 0.5 - yb[0];
+        }
     }
 }

@@ -17,7 +17,8 @@ use tabor_framework::continuation::{Bounds, ContinuationError, Direction, Locati
 use tabor_framework::prelude::*;
 
 use super::mesh::micro_mesh;
-use super::model::{param, Micro};
+use super::model::{param, Geometry, Micro};
+use super::split::{cut_gap, split_mesh};
 use super::start::solve_from_flat;
 use crate::error::{check_non_negative, check_positive, ModelError};
 use crate::tabor::{check_nu, combined_lambda, Dimensionless};
@@ -25,6 +26,14 @@ use crate::traction::TractionLaw;
 
 /// Displacement below contact at which retraction starts (`H = −0.2`).
 pub const START_OFFSET: f64 = 0.8;
+
+/// Combined λ from which the contact line is tracked by the split geometry
+/// (below it the disc's fixed mesh resolves the contact line at the default
+/// spacing; the two agree to 1e-6 in F_c at λ = 10, see the tests).
+pub const SPLIT_LAMBDA: f64 = 10.0;
+
+/// Smallest contact radius the split geometry follows.
+const MIN_CONTACT: f64 = 0.05;
 
 /// A micro-model problem ready for retraction runs.
 #[derive(Clone, Debug)]
@@ -61,6 +70,8 @@ pub struct PullOff {
     pub w_c: f64,
     /// Nodes of the refined mesh.
     pub mesh_points: usize,
+    /// Layout of the membrane's radius on the mesh.
+    pub geometry: Geometry,
     /// Steps of the retraction branch.
     pub branch_steps: usize,
     /// The solution at pull-off (refined mesh).
@@ -142,14 +153,65 @@ impl<L: TractionLaw> MicroProblem<L> {
         spacing: f64,
         scheme: Scheme,
     ) -> Result<Self, ModelError> {
-        let mesh =
-            micro_mesh(rf, lambda, spacing).map_err(tabor_framework::error::SetupError::from)?;
-        let model = Micro { law, rf, start };
+        let geometry = if lambda >= SPLIT_LAMBDA {
+            Geometry::Split
+        } else {
+            Geometry::Disc
+        };
+        let mut all = [0.0; 8];
+        all[..7].copy_from_slice(&start);
+        let model = Micro {
+            law,
+            rf,
+            start: all,
+            geometry,
+        };
+        Self::assemble(model, lambda, spacing, scheme)
+    }
+
+    fn assemble(
+        model: Micro<L>,
+        lambda: f64,
+        spacing: f64,
+        scheme: Scheme,
+    ) -> Result<Self, ModelError> {
+        let mesh = match model.geometry {
+            Geometry::Disc => micro_mesh(model.rf, lambda, spacing),
+            Geometry::Split => split_mesh(lambda, spacing),
+        }
+        .map_err(tabor_framework::error::SetupError::from)?;
+        let split = model.geometry == Geometry::Split;
+        let mut problem = BvpProblem::new(model, scheme, mesh)?;
+        if split {
+            problem.prescribe("contact_gap", cut_gap())?;
+            problem.free("contact")?;
+        }
         Ok(Self {
-            problem: BvpProblem::new(model, scheme, mesh)?,
+            problem,
             lambda,
             newton: NewtonOptions::default(),
         })
+    }
+
+    /// The same problem in another [`Geometry`] with fine spacing `spacing`
+    /// (the default choice is the disc below λ = [`SPLIT_LAMBDA`], the split
+    /// geometry from there on).
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for a bad spacing.
+    pub fn with_geometry(&self, geometry: Geometry, spacing: f64) -> Result<Self, ModelError> {
+        check_positive("spacing", spacing)?;
+        let mut model = self.problem.model().inner.clone();
+        model.geometry = geometry;
+        model
+            .start
+            .copy_from_slice(&self.problem.parameter_values()[..8]);
+        Self::assemble(model, self.lambda, spacing, self.problem.scheme)
+    }
+
+    /// The layout in use.
+    pub fn geometry(&self) -> Geometry {
+        self.problem.model().inner.geometry
     }
 
     /// Apex height `W_c` of the membrane bulged by pressure alone (adhesion
@@ -206,7 +268,11 @@ impl<L: TractionLaw> MicroProblem<L> {
         observer: &mut O,
     ) -> Result<Retraction, ModelError> {
         let w_c = self.bulge_height()?;
-        let near = w_c + START_OFFSET;
+        let near = match self.geometry() {
+            Geometry::Disc => w_c + START_OFFSET,
+            // The flat start of the homotopy must touch the cut gap.
+            Geometry::Split => (w_c + START_OFFSET).min(START_OFFSET),
+        };
         let far = w_c + 10.0 * self.lambda + 40.0;
         let (start, direction, bounds) = match self.attached(near) {
             Ok(start) => (
@@ -214,9 +280,17 @@ impl<L: TractionLaw> MicroProblem<L> {
                 Direction::Increasing,
                 Bounds {
                     parameter_max: delta_max.unwrap_or(w_c + 40.0 * self.lambda + 60.0),
+                    outputs: match self.geometry() {
+                        Geometry::Disc => Vec::new(),
+                        // The cut degenerates as the contact closes.
+                        Geometry::Split => {
+                            vec![("contact_radius".into(), MIN_CONTACT, f64::INFINITY)]
+                        }
+                    },
                     ..Default::default()
                 },
             ),
+            Err(e) if self.geometry() == Geometry::Split => return Err(e),
             Err(_) => (
                 self.attached(delta_max.unwrap_or(far).max(far))?,
                 Direction::Decreasing,
@@ -231,7 +305,7 @@ impl<L: TractionLaw> MicroProblem<L> {
                 initial: 0.05,
                 max: 1.0 + 0.5 * self.lambda,
                 max_angle: 0.8,
-                target_iterations: 5,
+                target_iterations: 7,
                 max_output_change: 0.3,
                 ..Default::default()
             },
@@ -318,6 +392,7 @@ impl<L: TractionLaw> MicroProblem<L> {
             h_c: delta_c - 1.0 - w_c,
             w_c,
             mesh_points: fine.solution.mesh.nodes().len(),
+            geometry: self.geometry(),
             branch_steps,
             solution: fine.solution,
             located: coarse,

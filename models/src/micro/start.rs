@@ -15,14 +15,17 @@ use tabor_framework::continuation::{Bounds, Direction, Folds, StepControl};
 use tabor_framework::observe::OnPoint;
 use tabor_framework::prelude::*;
 
-use super::model::{param, Micro};
+use super::model::{param, Geometry, Micro};
+use super::split::cut_gap;
 use crate::error::ModelError;
 use crate::traction::TractionLaw;
 
 /// Step in `s` (ln of the tension) of the first attempt; failures halve it.
 const STEP: f64 = 1.5;
+/// Weight of the states in the arclength of the homotopy continuation.
+const THETA: f64 = 1e-3;
 /// Smallest step before switching to pseudo-arclength.
-const MIN_STEP: f64 = 0.02;
+const MIN_STEP: f64 = 0.3;
 
 /// Solve `problem` (with its current parameters) from a flat membrane by the
 /// tension homotopy; the result has `homotopy = 0`.
@@ -34,16 +37,30 @@ pub fn solve_from_flat<L: TractionLaw>(
     options: &NewtonOptions,
 ) -> Result<Solution, ModelError> {
     let values = problem.parameter_values().to_vec();
-    let scale = 1.0 + values[param::ADHESION] + values[param::PRESSURE] * problem.mesh.domain().1;
+    let model = &problem.model().inner;
+    let scale = 1.0 + values[param::ADHESION] + values[param::PRESSURE] * model.rf;
     let tension = values[param::PRETENSION];
     let h0 = 1e3 * scale;
     let s0 = h0.ln_1p();
+    let sides = model.states() / 4;
+    if model.geometry == Geometry::Split {
+        // The flat membrane meets the cut gap where Δ + a²/2 = G*.
+        let depth = cut_gap() - values[param::DELTA];
+        if depth <= 0.0 {
+            return Err(ModelError::NoContact {
+                delta: values[param::DELTA],
+            });
+        }
+        problem.set("contact", (2.0 * depth).sqrt())?;
+    }
     problem.set("homotopy", s0)?;
-    let flat = move |_r: f64| vec![0.0, 0.0, tension + h0, 0.0];
+    let flat = move |_r: f64| [0.0, 0.0, tension + h0, 0.0].repeat(sides);
     let mut solution = problem.solve(&Guess::Function(&flat), options)?;
     let (mut s, mut step) = (s0, STEP);
     while s > 0.0 {
         let next = (s - step).max(0.0);
+        // Free parameters (the contact radius) start from the last solution.
+        problem.set_values(&solution.params);
         problem.set("homotopy", next)?;
         match problem.solve(&Guess::Solution(&solution), options) {
             Ok(found) => {
@@ -71,7 +88,8 @@ fn through_folds<L: TractionLaw>(
     let continuation = ContinuationOptions {
         step: StepControl {
             initial: 0.05,
-            max: 0.5,
+            max: f64::INFINITY,
+            target_iterations: 6,
             ..Default::default()
         },
         bounds: Bounds {
@@ -80,6 +98,9 @@ fn through_folds<L: TractionLaw>(
         },
         direction: Direction::Decreasing,
         folds: Folds::Ignore,
+        // The tension scales every N: weight the homotopy parameter, not the
+        // (huge) state changes, so that steps are taken in s.
+        theta: THETA,
         max_steps: 5000,
         newton: NewtonOptions {
             max_iterations: 16,
@@ -102,7 +123,13 @@ fn through_folds<L: TractionLaw>(
         .zip(&after.values)
         .map(|(b, a)| b + t * (a - b))
         .collect();
-    problem.set_values(&after.params);
+    let params: Vec<f64> = before
+        .params
+        .iter()
+        .zip(&after.params)
+        .map(|(b, a)| b + t * (a - b))
+        .collect();
+    problem.set_values(&params);
     problem.set("homotopy", 0.0)?;
     Ok(problem.solve(&Guess::Values(&guess), options)?)
 }

@@ -45,6 +45,8 @@ pub fn sweep<L: TractionLaw>(
         let problem = MicroProblem::rescaled(law.clone(), input, spacing, scheme)?;
         let warm = points
             .last()
+            // A fold of the other geometry cannot start this one's Newton.
+            .filter(|last| last.pull_off.geometry == problem.geometry())
             .and_then(|last| {
                 warm_fold(
                     law,

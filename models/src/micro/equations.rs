@@ -1,0 +1,61 @@
+//! The membrane equations in the physical radius, shared by both geometries
+//! of [`Micro`](super::Micro).
+//!
+//! Written generic over the type of the radius `X`: `f64` on the fixed disc,
+//! a dual number on the split geometry whose radius depends on the unknown
+//! contact radius. So the equations exist once.
+
+use std::ops::{Add, Div, Mul};
+
+use tabor_framework::Scalar;
+
+use super::model::param;
+use crate::traction::TractionLaw;
+
+/// Gap `G = Δ + R²/2 − W`.
+#[inline]
+pub fn gap<D, X>(r: X, w: D, delta: D) -> D
+where
+    D: Scalar + Add<X, Output = D>,
+    X: Copy + Mul<Output = X> + Mul<f64, Output = X>,
+{
+    delta - w + r * r * 0.5
+}
+
+/// `dy/dR` of `y = (W, W', N, N')` at radius `r`; `centre` selects the
+/// regular limit at `R = 0` (see the module docs of `model`).
+#[inline]
+pub fn membrane<L, D, X>(law: &L, r: X, centre: bool, y: &[D], p: &[D], dy: &mut [D])
+where
+    L: TractionLaw,
+    D: Scalar + Add<X, Output = D> + Mul<X, Output = D> + Div<X, Output = D>,
+    X: Copy + Mul<Output = X> + Mul<f64, Output = X>,
+{
+    let (w, dw, n, dn) = (y[0], y[1], y[2], y[3]);
+    let g = gap(r, w, p[param::DELTA]);
+    let q = p[param::PRESSURE] + p[param::ADHESION] * law.traction(g);
+    let c = p[param::COMPATIBILITY];
+    dy[0] = dw;
+    dy[2] = dn;
+    if centre {
+        let d2w = -q / (n * 2.0);
+        dy[1] = d2w;
+        dy[3] = -c * d2w * d2w / 8.0;
+    } else {
+        dy[1] = -dw / r - dn * dw / n - q / n;
+        dy[3] = -dn * 3.0 / r - c * dw * dw / (r * r * 2.0);
+    }
+}
+
+/// The force and adhesion-energy integrands `2 t(G) R`, `2 U(G) R` per unit radius.
+#[inline]
+pub fn integrands<L, D, X>(law: &L, r: X, y: &[D], p: &[D], q: &mut [D])
+where
+    L: TractionLaw,
+    D: Scalar + Add<X, Output = D> + Mul<X, Output = D>,
+    X: Copy + Mul<Output = X> + Mul<f64, Output = X>,
+{
+    let g = gap(r, y[0], p[param::DELTA]);
+    q[0] = law.traction(g) * (r * 2.0);
+    q[1] = law.potential(g) * (r * 2.0);
+}

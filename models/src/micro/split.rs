@@ -1,0 +1,92 @@
+//! The split geometry: the membrane cut at the contact line, each side
+//! mapped onto `ξ ∈ [0, 1]`, so that the mesh moves with the contact line.
+//!
+//! Why: at large λ the contact line is a boundary layer of width
+//! `~ 1/√λ` (the slope jump of Young's equation is `~ √λ` in these units,
+//! over one unit of gap) that travels across a contact zone of radius
+//! `~ √λ` as the sphere retracts. On a fixed mesh it must be resolved
+//! everywhere it goes, i.e. `O(λ)` nodes, and each time it crosses a node
+//! the force picks up a spurious wiggle (the warning: hundreds of
+//! false maxima at λ_E = 100 on a uniform grid). Here the contact radius
+//! `a` is an unknown parameter fixed by the gap at the cut, `G(a) = 3^(1/6)`
+//! (the maximum of the LJ 3–9 traction, the paper's contact line of Fig 5),
+//! and the mesh, graded towards the cut at `ξ = 1`, resolves the layer with
+//! a number of nodes independent of λ. The force is then a smooth function
+//! of Δ: no node is ever crossed.
+//!
+//! Inner side `R = aξ` (centre at `ξ = 0`); outer side reversed,
+//! `R = a + a s + (𝓡_f − 2a) s³` with `s = 1 − ξ` (edge at `ξ = 0`), whose
+//! slope at the cut matches the inner one, so both sides get the same radial
+//! spacing there (for `a > 𝓡_f/2` the outer map is linear). Keeping both cut
+//! ends at `ξ = 1` makes every boundary condition separated, so the banded
+//! solver applies.
+
+use std::ops::{Add, Mul, Sub};
+
+use tabor_framework::error::MeshError;
+use tabor_framework::mesh::Mesh;
+use tabor_framework::Scalar;
+
+/// Gap at the cut: the LJ 3–9 traction maximum `3^(1/6)`.
+pub fn cut_gap() -> f64 {
+    3f64.powf(1.0 / 6.0)
+}
+
+/// `(R, dR/dξ)` on the inner side.
+#[inline]
+pub fn inner<D: Scalar>(xi: f64, a: D) -> (D, D) {
+    (a * xi, a)
+}
+
+/// `(R, dR/dξ)` on the outer side (reversed: `ξ = 0` at the edge).
+#[inline]
+pub fn outer<D>(xi: f64, a: D, rf: f64) -> (D, D)
+where
+    D: Scalar + Add<f64, Output = D> + Sub<f64, Output = D> + Mul<f64, Output = D>,
+{
+    let s = 1.0 - xi;
+    if a.re() <= 0.5 * rf {
+        let cubic = -a * 2.0 + rf;
+        (
+            a + a * s + cubic * (s * s * s),
+            -(a + cubic * (3.0 * s * s)),
+        )
+    } else {
+        (a + (-a + rf) * s, a - rf)
+    }
+}
+
+/// Largest ξ-spacing, away from the cut.
+const MAX_SPACING: f64 = 1.0 / 64.0;
+/// Growth of the spacing per interval away from the cut.
+const GROWTH: f64 = 1.05;
+
+/// The ξ-mesh for Tabor parameter `lambda`: radial spacing
+/// `h √(min(1, 10/λ))` at the cut for contact radii up to `2√λ + 2`
+/// (an upper bound of the contact radius along a retraction), growing by
+/// 5 % per interval away from it.
+///
+/// # Errors
+/// [`MeshError`] for non-positive or non-finite input.
+pub fn split_mesh(lambda: f64, h: f64) -> Result<Mesh, MeshError> {
+    if !(h > 0.0 && lambda > 0.0 && lambda.is_finite() && h.is_finite()) {
+        return Err(MeshError::Grading {
+            focus: lambda,
+            ratio: h,
+        });
+    }
+    let radial = h * (10.0 / lambda).min(1.0).sqrt();
+    let mut dx = (radial / (2.0 * lambda.sqrt() + 2.0)).min(MAX_SPACING);
+    let mut from_cut = vec![0.0];
+    let mut x = 0.0;
+    while x < 1.0 {
+        if x + 1.5 * dx >= 1.0 {
+            x = 1.0;
+        } else {
+            x += dx;
+        }
+        from_cut.push(x);
+        dx = (dx * GROWTH).min(MAX_SPACING);
+    }
+    Mesh::from_nodes(from_cut.iter().rev().map(|d| 1.0 - d).collect())
+}
