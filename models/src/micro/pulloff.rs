@@ -16,7 +16,7 @@ use tabor_framework::continuation::fold::{relocate_extremum, LocatedFold};
 use tabor_framework::continuation::{Bounds, ContinuationError, Direction, Location, StepControl};
 use tabor_framework::prelude::*;
 
-use super::mesh::micro_mesh;
+use super::mesh::{micro_mesh, DEFAULT_SPACING};
 use super::model::{param, Geometry, Micro};
 use super::split::{cut_gap, split_mesh};
 use super::start::solve_from_flat;
@@ -231,7 +231,8 @@ impl<L: TractionLaw> MicroProblem<L> {
         if self.problem.parameter_values()[param::PRESSURE] == 0.0 {
             return Ok(None);
         }
-        let mut bulge = self.problem.clone();
+        // No contact line without adhesion: always on the disc.
+        let mut bulge = self.with_geometry(Geometry::Disc, DEFAULT_SPACING)?.problem;
         bulge.set("adhesion", 0.0)?;
         // Sphere far away, so that the (unused) traction integrals stay finite.
         bulge.set("delta", 1e6)?;
