@@ -62,12 +62,15 @@ enum Command {
     ExampleConfig,
     /// Reproduce a figure of the paper against the authors' data (CSV, SVG, report.md).
     Reproduce {
-        /// The figure (only fig3 so far).
+        /// The figure.
         #[arg(value_enum)]
         figure: run::Figure,
         /// Output directory.
         #[arg(long, default_value = "tabor-out/reproduce")]
         out: PathBuf,
+        /// Parallel jobs (independent sweeps); default: all cores.
+        #[arg(long)]
+        jobs: Option<usize>,
     },
     /// The macroscopic (JKR-type) model: F-Delta and F-A branch and pull-off.
     #[command(name = "macro", allow_negative_numbers = true)]
@@ -271,7 +274,9 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             let input = base.input()?;
             run::sweep_job(input.dimensionless, parameter, from, to, points, &out)
         }
-        Some(Command::Reproduce { figure, out }) => run::reproduce_job(figure, &out),
+        Some(Command::Reproduce { figure, out, jobs }) => {
+            run::reproduce_job(figure, &out, run::jobs(jobs)?)
+        }
         Some(Command::ExampleConfig) => {
             print!("{}", tabor_validation::config::EXAMPLE);
             Ok(())

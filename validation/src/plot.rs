@@ -4,30 +4,69 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
+/// How a series is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// Solid line (our stable branches).
+    Line,
+    /// Dashed line (unstable branches, as the paper draws them).
+    Dashed,
+    /// Circles (the authors' points).
+    Markers,
+}
+
 /// One curve of a plot, possibly in several disconnected segments.
 pub struct Series {
     /// Legend label.
     pub label: String,
     /// Segments of points; lines are not drawn between segments.
     pub segments: Vec<Vec<(f64, f64)>>,
-    /// Draw as markers instead of a line.
-    pub markers: bool,
+    /// How it is drawn.
+    pub style: Style,
     /// Palette index (series that belong together share it).
     pub color: usize,
 }
 
+/// Title, axis labels and scale of a plot.
+pub struct Axes<'a> {
+    /// Caption.
+    pub title: &'a str,
+    /// x-axis label.
+    pub x_label: &'a str,
+    /// y-axis label.
+    pub y_label: &'a str,
+    /// Logarithmic x axis (the paper's F_c-vs-λ panels).
+    pub x_log: bool,
+}
+
 /// Write an SVG line plot with optional log x axis and dashed reference levels.
+///
+/// A log axis is drawn as log10(x) on a linear axis with `10^k` tick labels,
+/// so that one drawing path serves both scales.
 ///
 /// # Errors
 /// Drawing or I/O errors as text.
 pub fn line_plot(
     path: &Path,
-    title: &str,
-    x_label: &str,
-    y_label: &str,
+    axes: &Axes,
     series: &[Series],
     levels: &[(f64, &str)],
 ) -> Result<(), String> {
+    let x_of = |x: f64| if axes.x_log { x.log10() } else { x };
+    let series: Vec<Series> = series
+        .iter()
+        .map(|s| Series {
+            label: s.label.clone(),
+            segments: s
+                .segments
+                .iter()
+                .map(|seg| seg.iter().map(|&(x, y)| (x_of(x), y)).collect())
+                .collect(),
+            style: s.style,
+            color: s.color,
+        })
+        .collect();
+    let title = axes.title;
     let all = series
         .iter()
         .flat_map(|s| s.segments.iter().flatten())
@@ -62,10 +101,24 @@ pub fn line_plot(
         .y_label_area_size(60)
         .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
         .map_err(err)?;
+    let log_label = |v: &f64| {
+        if (v - v.round()).abs() < 1e-9 {
+            format!("1e{}", v.round())
+        } else {
+            format!("{:.2e}", 10f64.powf(*v))
+        }
+    };
+    let linear_label = |v: &f64| format!("{v}");
+    let x_format: &dyn Fn(&f64) -> String = if axes.x_log {
+        &log_label
+    } else {
+        &linear_label
+    };
     chart
         .configure_mesh()
-        .x_desc(x_label)
-        .y_desc(y_label)
+        .x_desc(axes.x_label)
+        .y_desc(axes.y_label)
+        .x_label_formatter(x_format)
         .draw()
         .map_err(err)?;
     for &(level, label) in levels {
@@ -81,22 +134,29 @@ pub fn line_plot(
             .label(label.to_string())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
     }
-    for s in series {
+    for s in &series {
         let color = Palette99::pick(s.color).to_rgba();
         for (k, segment) in s.segments.iter().enumerate() {
-            let drawn = if s.markers {
-                chart
+            let drawn = match s.style {
+                Style::Markers => chart
                     .draw_series(segment.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                    .map_err(err)?
-            } else {
-                chart
+                    .map_err(err)?,
+                Style::Line => chart
                     .draw_series(LineSeries::new(
                         segment.iter().copied(),
                         color.stroke_width(2),
                     ))
-                    .map_err(err)?
+                    .map_err(err)?,
+                Style::Dashed => chart
+                    .draw_series(DashedLineSeries::new(
+                        segment.iter().copied(),
+                        6,
+                        4,
+                        color.stroke_width(2),
+                    ))
+                    .map_err(err)?,
             };
-            if k == 0 && s.markers {
+            if k == 0 && s.style == Style::Markers {
                 drawn
                     .label(s.label.clone())
                     .legend(move |(x, y)| Circle::new((x + 10, y), 3, color.filled()));

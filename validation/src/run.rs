@@ -9,7 +9,7 @@ use tabor_models::micro::{MicroProblem, PullOff, DEFAULT_SPACING};
 use tabor_models::tabor::{Dimensionless, Regime, SiInput};
 use tabor_models::traction::Lj39;
 
-use crate::plot::{line_plot, Series};
+use crate::plot::{line_plot, Axes, Series, Style};
 
 /// What went wrong, split by exit code: bad input (2) or a failed solve (1).
 #[derive(Debug, thiserror::Error)]
@@ -285,7 +285,7 @@ pub fn write_curve_svg(
     let mut series = vec![Series {
         label: "stable".into(),
         segments: pick(true),
-        markers: false,
+        style: Style::Line,
         color: 0,
     }];
     let unstable = pick(false);
@@ -293,15 +293,18 @@ pub fn write_curve_svg(
         series.push(Series {
             label: "unstable (between jump-out and jump-in)".into(),
             segments: unstable,
-            markers: true,
+            style: Style::Dashed,
             color: 1,
         });
     }
     line_plot(
         path,
-        title,
-        x_label,
-        "F / (pi gamma R_s)",
+        &Axes {
+            title,
+            x_label,
+            y_label: "F / (pi gamma R_s)",
+            x_log: false,
+        },
         &series,
         &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],
     )
@@ -482,35 +485,93 @@ pub fn sweep_job(
 pub enum Figure {
     /// Fig 3, the macro model (13 runs).
     Fig3,
+    /// Fig 4: F_c against λ_E (3 sweeps), F–H curves (b, c).
+    Fig4,
+    /// Fig 5: the membrane at pull-off for λ_E = 1, 10, 100.
+    Fig5,
+    /// Fig 6: F_c against λ_T (9 sweeps), F–H curves (b, c).
+    Fig6,
+    /// Fig 7, F_c against λ_p (3 sweeps).
+    Fig7,
+    /// Fig 8a, F_c against λ (24 sweeps).
+    Fig8,
+    /// Every figure above.
+    All,
 }
 
-/// Reproduce `figure` into `dir`: curves as CSV as they finish, SVG panels,
-/// `report.md`; fails (exit 1) if any row fails.
+impl Figure {
+    fn parts(self) -> Vec<&'static str> {
+        match self {
+            Figure::Fig3 => vec!["3"],
+            Figure::Fig4 => vec!["4a", "4"],
+            Figure::Fig5 => vec!["5"],
+            Figure::Fig6 => vec!["6a", "6"],
+            Figure::Fig7 => vec!["7"],
+            Figure::Fig8 => vec!["8a"],
+            Figure::All => vec!["3", "4a", "4", "5", "6a", "6", "7", "8a"],
+        }
+    }
+}
+
+/// Reproduce `figure` into `dir` on `jobs` threads: curves as CSV as they
+/// finish, SVG panels, `report.md`; fails (exit 1) if any row fails. Ctrl-C
+/// stops after the current points, keeping what was written.
 ///
 /// # Errors
 /// [`JobError`] for unreadable data, a failed solve, unwritable output, or a
 /// failing comparison.
-pub fn reproduce_job(figure: Figure, dir: &Path) -> Result<(), JobError> {
+pub fn reproduce_job(figure: Figure, dir: &Path, jobs: usize) -> Result<(), JobError> {
+    use crate::reproduce::{fig3, force_curves, pulloff_tables, table_panels, Progress};
     let started = std::time::Instant::now();
     std::fs::create_dir_all(dir)
         .map_err(|e| JobError::Output(format!("{}: {e}", dir.display())))?;
-    let rows = match figure {
-        Figure::Fig3 => {
-            use crate::reproduce::fig3;
+    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let flag = stop.clone();
+    // A second handler cannot be installed in the same process; ignore that case.
+    let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::SeqCst));
+    let bar = indicatif::ProgressBar::new(0);
+    let progress = Progress {
+        bar: &bar,
+        stop: &stop,
+    };
+    let mut rows = Vec::new();
+    for part in figure.parts() {
+        if part == "3" {
             let summary = fig3::summary()?;
-            let bar = indicatif::ProgressBar::new(summary.len() as u64);
+            bar.inc_length(summary.len() as u64);
             let mut cases = Vec::new();
             for row in &summary {
                 let case = fig3::case(row)?;
                 fig3::write_case(dir, &case)?;
                 cases.push(case);
-                bar.inc(1);
+                if !progress.tick() {
+                    break;
+                }
             }
-            bar.finish_and_clear();
             fig3::write_panels(dir, &cases)?;
-            cases.iter().flat_map(|c| c.rows()).collect::<Vec<_>>()
+            rows.extend(cases.iter().flat_map(|c| c.rows()));
+        } else if part == "5" {
+            use crate::reproduce::fig5;
+            bar.inc_length(3);
+            let states = [1.0, 10.0, 100.0]
+                .iter()
+                .map(|&le| {
+                    let s = fig5::state(le);
+                    progress.tick();
+                    s
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            fig5::write(dir, &states)?;
+            rows.extend(fig5::rows(&states)?);
+        } else if part == "4" || part == "6" {
+            rows.extend(force_curves(part, dir, jobs, &progress)?);
+        } else {
+            let done = pulloff_tables(part, dir, jobs, &progress)?;
+            table_panels(part, dir, &done)?;
+            rows.extend(done.iter().map(|r| r.row()));
         }
-    };
+    }
+    bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
     crate::reproduce::write_report(dir, &rows, seconds)?;
     let failed = rows.iter().filter(|r| !r.pass).count();
@@ -525,4 +586,16 @@ pub fn reproduce_job(figure: Figure, dir: &Path) -> Result<(), JobError> {
         )));
     }
     Ok(())
+}
+
+/// The number of parallel jobs: `requested`, or every available core.
+///
+/// # Errors
+/// [`JobError::Input`] for zero.
+pub fn jobs(requested: Option<usize>) -> Result<usize, JobError> {
+    match requested {
+        Some(0) => Err(JobError::Input("jobs = 0 is outside [1, inf)".into())),
+        Some(n) => Ok(n),
+        None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
+    }
 }

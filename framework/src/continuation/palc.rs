@@ -203,7 +203,90 @@ impl<M: Model + Clone> Run<'_, M> {
     }
 }
 
+/// One end of a step across which an output's slope changes sign.
+struct Bracket {
+    u: Vec<f64>,
+    tau: Vec<f64>,
+    slope: f64,
+}
+
+/// Halvings of a bracketing step when the extended Newton fails from both ends.
+const EXTREMUM_HALVINGS: usize = 4;
+
 impl Palc {
+    /// Locate the extremum of output `j` inside the step between `ends` (of
+    /// arclength `ds`): by Newton on the extended system from the end with
+    /// the smaller slope, then from the other; if both fail (a sharp peak
+    /// far from both ends), the step is halved by a corrector solve at its
+    /// middle and the half that keeps the sign change is tried again.
+    #[allow(clippy::too_many_arguments)]
+    fn extremum_in<M: Model + Clone>(
+        &self,
+        run: &Run<'_, M>,
+        system: &crate::problem::Discretised<'_, M>,
+        solver: &mut LinearSolver,
+        (name, j): (&str, usize),
+        index: usize,
+        ends: [Bracket; 2],
+        ds: f64,
+    ) -> SpecialPoint {
+        let [mut a, mut b] = ends;
+        let mut h = ds;
+        let mut special = None;
+        for _ in 0..=EXTREMUM_HALVINGS {
+            let (first, second) = if a.slope.abs() <= b.slope.abs() {
+                (&a, &b)
+            } else {
+                (&b, &a)
+            };
+            for end in [first, second] {
+                let found = run.locate_extremum(name, index, &end.u, &end.tau);
+                if matches!(found.location, Location::Converged { .. }) {
+                    return found;
+                }
+                special = Some(found);
+            }
+            h *= 0.5;
+            let direction: Vec<f64> = a.tau.iter().zip(&run.weights).map(|(t, w)| t * w).collect();
+            let corrector = Arclength {
+                inner: system,
+                anchor: &a.u,
+                direction: &direction,
+                ds: h,
+            };
+            let predicted: Vec<f64> = a.u.iter().zip(&a.tau).map(|(x, t)| x + h * t).collect();
+            let Ok(report) = newton::solve(&corrector, predicted, &run.options.newton, solver)
+            else {
+                break;
+            };
+            let u_mid = report.last_iterate;
+            let Ok(tau_mid) = tangent(system, &u_mid, &direction, &run.weights, solver) else {
+                break;
+            };
+            let slope = run.output_slopes(&u_mid, &tau_mid)[j];
+            let mid = Bracket {
+                u: u_mid,
+                tau: tau_mid,
+                slope,
+            };
+            if slope.signum() == a.slope.signum() {
+                a = mid;
+            } else {
+                b = mid;
+            }
+        }
+        special.unwrap_or_else(|| {
+            run.special(
+                SpecialKind::OutputExtremum {
+                    output: name.to_string(),
+                },
+                index,
+                &a.u,
+                Err("no location attempted".into()),
+            )
+        })
+    }
+
     /// Follow the branch through `start` in `parameter`.
     ///
     /// # Errors
@@ -349,12 +432,20 @@ impl Palc {
             for name in &options.extrema {
                 if let Some(j) = run.branch.output_names.iter().position(|o| o == name) {
                     if new_slopes[j].signum() != slopes[j].signum() {
-                        let (uu, tt) = if slopes[j].abs() < new_slopes[j].abs() {
-                            (&u, &tau)
-                        } else {
-                            (&u_new, &tau_new)
-                        };
-                        let special = run.locate_extremum(name, index, uu, tt);
+                        let ends = [
+                            Bracket {
+                                u: u.clone(),
+                                tau: tau.clone(),
+                                slope: slopes[j],
+                            },
+                            Bracket {
+                                u: u_new.clone(),
+                                tau: tau_new.clone(),
+                                slope: new_slopes[j],
+                            },
+                        ];
+                        let special =
+                            self.extremum_in(run, &system, &mut solver, (name, j), index, ends, ds);
                         observer.on_special(&special);
                         run.branch.specials.push(special);
                     }

@@ -12,7 +12,7 @@
 //! spurious force maxima each time the contact line crosses a node; if the
 //! branch shows several located maxima, the largest is taken.
 
-use tabor_framework::continuation::fold::{relocate_extremum, LocatedFold};
+use tabor_framework::continuation::fold::{relocate, relocate_extremum, LocatedFold};
 use tabor_framework::continuation::{Bounds, ContinuationError, Direction, Location, StepControl};
 use tabor_framework::prelude::*;
 
@@ -53,11 +53,28 @@ pub struct Retraction {
     pub branch: Branch,
     /// Apex height of the pressure-only bulge (0 without pressure); `H = Δ − 1 − W_c`.
     pub w_c: f64,
+    /// Direction in which the branch was traced (decreasing: approached
+    /// from far, see [`MicroProblem::retraction`]).
+    pub direction: Direction,
+}
+
+/// Where along the retraction the pull-off force sits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PullOffKind {
+    /// A smooth maximum of F on the attached branch: the fold of the
+    /// force-controlled problem.
+    ForceMaximum,
+    /// The attached branch ends at its jump-out fold (in Δ) while F still
+    /// rises: F_c is the force there (the authors' "last attached value").
+    JumpOut,
 }
 
 /// The pull-off point.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct PullOff {
+    /// Which kind of point F_c is.
+    pub kind: PullOffKind,
     /// Pull-off force in units of πγR_s (on the refined mesh).
     pub f_c: f64,
     /// Error estimate of `f_c` from the two meshes.
@@ -320,6 +337,7 @@ impl<L: TractionLaw> MicroProblem<L> {
         };
         let mut stopper = PullOffStop {
             enabled: stop_after_pull_off,
+            direction,
             peak: None,
             folded_after_peak: false,
         };
@@ -327,27 +345,46 @@ impl<L: TractionLaw> MicroProblem<L> {
         let branch = Palc
             .run(&self.problem, &start, "delta", &options, &mut both)
             .map_err(|e: ContinuationError| ModelError::Continuation(Box::new(e)))?;
-        Ok(Retraction { branch, w_c })
+        Ok(Retraction {
+            branch,
+            w_c,
+            direction,
+        })
     }
 
-    /// The pull-off force with its two-mesh error estimate.
+    /// The pull-off force with its two-mesh error estimate: the largest
+    /// force on the attached stable segment, either a located force maximum
+    /// inside it or the force at the jump-out fold that ends it.
     ///
     /// # Errors
-    /// [`ModelError::NoPullOff`] if the branch shows no located force
-    /// maximum; otherwise as [`MicroProblem::retraction`].
+    /// [`ModelError::NoPullOff`] if the branch shows neither; otherwise as
+    /// [`MicroProblem::retraction`].
     pub fn pull_off<O: Observer>(&self, observer: &mut O) -> Result<PullOff, ModelError> {
         let retraction = self.retraction(None, true, observer)?;
         let branch = &retraction.branch;
+        // The jump-out fold borders the attached segment: stable before it
+        // when retracting, stable after it when approaching from far.
+        let jump_out_before = retraction.direction == Direction::Increasing;
         let best = branch
             .specials
             .iter()
-            .filter(|s| matches!(s.location, Location::Converged { .. }) && s.located.is_some())
-            .filter(|s| s.stable_before == Some(true))
-            .filter(
-                |s| matches!(&s.kind, SpecialKind::OutputExtremum { output } if output == "force"),
-            )
-            .max_by(|a, b| a.outputs[0].total_cmp(&b.outputs[0]));
-        let Some(best) = best else {
+            .filter(|s| matches!(s.location, Location::Converged { .. }))
+            .filter_map(|s| {
+                let kind = match &s.kind {
+                    SpecialKind::OutputExtremum { output }
+                        if output == "force" && s.stable_before == Some(true) =>
+                    {
+                        PullOffKind::ForceMaximum
+                    }
+                    SpecialKind::Fold if s.stable_before == Some(jump_out_before) => {
+                        PullOffKind::JumpOut
+                    }
+                    _ => return None,
+                };
+                Some((kind, s.located.as_deref()?))
+            })
+            .max_by(|a, b| a.1.solution.outputs[0].total_cmp(&b.1.solution.outputs[0]));
+        let Some((kind, coarse)) = best else {
             return Err(ModelError::NoPullOff {
                 delta_reached: branch
                     .points
@@ -356,15 +393,34 @@ impl<L: TractionLaw> MicroProblem<L> {
                     .unwrap_or(f64::NAN),
             });
         };
-        let Some(coarse) = best.located.as_deref() else {
-            return Err(ModelError::NoPullOff {
-                delta_reached: best.parameter,
-            });
-        };
-        self.finish_pull_off(coarse.clone(), retraction.w_c, branch.points.len())
+        self.finish_pull_off(coarse.clone(), kind, retraction.w_c, branch.points.len())
     }
 
-    /// Complete a located force maximum on the base mesh into a [`PullOff`]:
+    /// Re-locate a pull-off point of `kind` on the mesh of `problem`,
+    /// starting from `located` (another mesh or nearby parameters).
+    ///
+    /// # Errors
+    /// [`SolveError`](tabor_framework::error::SolveError) if the extended Newton fails.
+    pub(crate) fn relocate(
+        problem: &BvpProblem<Micro<L>>,
+        kind: PullOffKind,
+        located: &LocatedFold,
+        newton: &NewtonOptions,
+    ) -> Result<LocatedFold, tabor_framework::error::SolveError> {
+        match kind {
+            PullOffKind::ForceMaximum => relocate_extremum(
+                problem,
+                "force",
+                "delta",
+                located,
+                problem.mesh.clone(),
+                newton,
+            ),
+            PullOffKind::JumpOut => relocate(problem, param::DELTA, located, newton),
+        }
+    }
+
+    /// Complete a located pull-off point on the base mesh into a [`PullOff`]:
     /// re-locate it on the halved mesh for the error estimate.
     ///
     /// # Errors
@@ -372,21 +428,18 @@ impl<L: TractionLaw> MicroProblem<L> {
     pub(crate) fn finish_pull_off(
         &self,
         coarse: LocatedFold,
+        kind: PullOffKind,
         w_c: f64,
         branch_steps: usize,
     ) -> Result<PullOff, ModelError> {
-        let fine = relocate_extremum(
-            &self.problem,
-            "force",
-            "delta",
-            &coarse,
-            self.problem.mesh.halved(),
-            &self.newton,
-        )?;
+        let mut refined = self.problem.clone();
+        refined.mesh = self.problem.mesh.halved();
+        let fine = Self::relocate(&refined, kind, &coarse, &self.newton)?;
         let (f_coarse, f_fine) = (coarse.solution.outputs[0], fine.solution.outputs[0]);
         let order = self.problem.scheme.order() as i32;
         let delta_c = fine.solution.params[param::DELTA];
         Ok(PullOff {
+            kind,
             f_c: f_fine,
             f_c_error: (f_fine - f_coarse).abs() / (2f64.powi(order) - 1.0),
             delta_c,
@@ -402,9 +455,11 @@ impl<L: TractionLaw> MicroProblem<L> {
 }
 
 /// Stops a branch once the pull-off is behind it: a force maximum located on
-/// a stable segment, then the force below 90 % of it or a fold.
+/// a stable segment, then the force below 90 % of it or a fold; or, when
+/// retracting, the jump-out fold that ends the attached segment.
 struct PullOffStop {
     enabled: bool,
+    direction: Direction,
     peak: Option<f64>,
     folded_after_peak: bool,
 }
@@ -431,6 +486,14 @@ impl Observer for PullOffStop {
                         .unwrap_or(f64::NEG_INFINITY)
                         .max(special.outputs[0]),
                 );
+            }
+            SpecialKind::Fold
+                if self.direction == Direction::Increasing
+                    && special.stable_before == Some(true) =>
+            {
+                let f = special.outputs[0];
+                self.peak = Some(self.peak.unwrap_or(f64::NEG_INFINITY).max(f));
+                self.folded_after_peak = true;
             }
             SpecialKind::Fold if self.peak.is_some() => self.folded_after_peak = true,
             _ => {}

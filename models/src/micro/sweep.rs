@@ -4,11 +4,11 @@
 //! the next point (on that point's own mesh); only when that fails is a new
 //! retraction traced. Each point still gets its two-mesh error estimate.
 
-use tabor_framework::continuation::fold::{relocate_extremum, LocatedFold};
+use tabor_framework::continuation::fold::LocatedFold;
 use tabor_framework::prelude::*;
 
 use super::model::param;
-use super::pulloff::{MicroProblem, PullOff};
+use super::pulloff::{MicroProblem, PullOff, PullOffKind};
 use crate::error::ModelError;
 use crate::tabor::Dimensionless;
 use crate::traction::TractionLaw;
@@ -48,22 +48,19 @@ pub fn sweep<L: TractionLaw>(
             // A fold of the other geometry cannot start this one's Newton.
             .filter(|last| last.pull_off.geometry == problem.geometry())
             .and_then(|last| {
-                warm_fold(
+                let kind = last.pull_off.kind;
+                let fold = warm_fold(
                     law,
                     &last.input,
                     input,
-                    &last.pull_off.located,
+                    (kind, &last.pull_off.located),
                     spacing,
                     scheme,
                     0,
                 )
-                .ok()
-            })
-            .and_then(|fold| {
-                problem
-                    .bulge_height()
-                    .and_then(|w_c| problem.finish_pull_off(fold, w_c, 0))
-                    .ok()
+                .ok()?;
+                let w_c = problem.bulge_height().ok()?;
+                problem.finish_pull_off(fold, kind, w_c, 0).ok()
             });
         let (pull_off, warm) = match warm {
             Some(p) => (p, true),
@@ -93,7 +90,7 @@ fn warm_fold<L: TractionLaw>(
     law: &L,
     from: &Dimensionless,
     to: &Dimensionless,
-    located: &LocatedFold,
+    (kind, located): (PullOffKind, &LocatedFold),
     spacing: f64,
     scheme: Scheme,
     depth: usize,
@@ -105,20 +102,13 @@ fn warm_fold<L: TractionLaw>(
         start.solution.params[i] = values[i];
         start.extended.params[i] = values[i];
     }
-    match relocate_extremum(
-        &problem.problem,
-        "force",
-        "delta",
-        &start,
-        problem.problem.mesh.clone(),
-        &problem.newton,
-    ) {
+    match MicroProblem::relocate(&problem.problem, kind, &start, &problem.newton) {
         Ok(fold) => Ok(fold),
         Err(e) if depth >= MAX_HALVINGS => Err(e.into()),
         Err(_) => {
             let mid = midpoint(from, to);
-            let half = warm_fold(law, from, &mid, located, spacing, scheme, depth + 1)?;
-            warm_fold(law, &mid, to, &half, spacing, scheme, depth + 1)
+            let half = warm_fold(law, from, &mid, (kind, located), spacing, scheme, depth + 1)?;
+            warm_fold(law, &mid, to, (kind, &half), spacing, scheme, depth + 1)
         }
     }
 }

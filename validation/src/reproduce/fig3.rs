@@ -14,7 +14,7 @@ use std::path::Path;
 use tabor_models::jkr::{MacroInput, MacroProblem, MacroPullOff};
 
 use super::report::Row;
-use crate::plot::{line_plot, Series};
+use crate::plot::{line_plot, Axes, Series, Style};
 use crate::reference::Table;
 use crate::run::JobError;
 
@@ -271,7 +271,7 @@ pub fn write_panels(dir: &Path, cases: &[Case]) -> Result<(), JobError> {
                 series.push(Series {
                     label: format!("tabor, {varied} = {value}"),
                     segments: vec![c.points.iter().map(|p| (p[x_col], p[2])).collect()],
-                    markers: false,
+                    style: Style::Line,
                     color,
                 });
                 let theirs_x = if x_col == 1 { 3 } else { 0 };
@@ -283,16 +283,19 @@ pub fn write_panels(dir: &Path, cases: &[Case]) -> Result<(), JobError> {
                         .step_by(10)
                         .map(|p| (p[theirs_x], p[4]))
                         .collect()],
-                    markers: true,
+                    style: Style::Markers,
                     color,
                 });
             }
             let path = dir.join(format!("fig3{panel}_{suffix}.svg"));
             line_plot(
                 &path,
-                &format!("Fig 3{panel}: macro model, varying {varied}"),
-                x_label,
-                "F / (pi gamma R_s)",
+                &Axes {
+                    title: &format!("Fig 3{panel}: macro model, varying {varied}"),
+                    x_label,
+                    y_label: "F / (pi gamma R_s)",
+                    x_log: false,
+                },
                 &series,
                 &[(1.0, "JKR-type limit 1")],
             )

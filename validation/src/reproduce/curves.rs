@@ -1,0 +1,318 @@
+//! The force–displacement curves of Figs 4b, 4c, 6b and 6c: our retraction
+//! branches (stable solid, unstable dashed) against the authors' retraction
+//! runs, the rigid (Bradley) curve against its closed form, and the macro
+//! curves of 4c/6c against the authors' bvp5c runs.
+//!
+//! Tolerances:
+//! * micro retraction F(H), compared at the authors' H up to their pull-off:
+//!   2e-3 relative to max(|F|, 0.1) (the 0.2 %; their uniform
+//!   n = 5000–6000 grids put them ~2e-4 off near the peak);
+//! * rigid curve: the closed form 2[U(H+1) − U(H+1+𝓡_f²/2)] against their
+//!   rectangle-rule sum over dR = 𝓡_f/n, whose error is O(dR²) ≈ 3e-4 of the
+//!   peak: 1e-3 absolute;
+//! * macro F(Δ̄) on the stable branch (A ≥ A_c), interpolated at their Δ̄:
+//!   1e-4 absolute (their bvp5c at RelTol 1e-9; our linear interpolation
+//!   between branch points dominates).
+
+use std::io::Write;
+use std::path::Path;
+
+use tabor_framework::prelude::Scheme;
+use tabor_models::bradley::rigid_force;
+use tabor_models::jkr::{MacroInput, MacroProblem};
+use tabor_models::micro::{MicroProblem, DEFAULT_SPACING};
+use tabor_models::tabor::Dimensionless;
+use tabor_models::traction::Lj39;
+
+use super::report::Row;
+use crate::plot::{line_plot, Axes, Series, Style};
+use crate::reference::Table;
+use crate::run::JobError;
+
+/// Micro retraction tolerance (see the module docs).
+pub const MICRO_TOL: f64 = 2e-3;
+/// Rigid-curve tolerance.
+pub const RIGID_TOL: f64 = 1e-3;
+/// Macro-curve tolerance.
+pub const MACRO_TOL: f64 = 1e-4;
+
+/// One reproduced micro retraction: ours `(H, F, stable)`, theirs `(H, F)`.
+pub struct MicroCurve {
+    /// Reference file.
+    pub file: String,
+    /// λ_E and λ_T of the run.
+    pub lambdas: (f64, f64),
+    /// Our branch.
+    pub ours: Vec<(f64, f64, bool)>,
+    /// Their retraction up to the end of the file.
+    pub theirs: Vec<(f64, f64)>,
+    /// Largest deviation up to their pull-off.
+    pub deviation: f64,
+}
+
+fn read(file: &str) -> Result<Table, JobError> {
+    Table::read(file).map_err(JobError::Input)
+}
+
+fn col(t: &Table, file: &str, name: &str) -> Result<Vec<f64>, JobError> {
+    t.column(name)
+        .map_err(|e| JobError::Input(format!("{file}: {e}")))
+}
+
+/// Linear interpolation of `(x, y)` (sorted by x) at `x`, `None` outside.
+fn interpolate(points: &[(f64, f64)], x: f64) -> Option<f64> {
+    let j = points.partition_point(|p| p.0 < x);
+    if j == 0 || j >= points.len() {
+        return None;
+    }
+    let (a, b) = (points[j - 1], points[j]);
+    Some(a.1 + (x - a.0) / (b.0 - a.0) * (b.1 - a.1))
+}
+
+/// Our retraction for (λ_E, λ_T) at 𝓡_f = 100 compared with `file`.
+///
+/// # Errors
+/// [`JobError`] for unreadable data or a failed branch.
+pub fn micro_curve(file: &str, lambda_e: f64, lambda_t: f64) -> Result<MicroCurve, JobError> {
+    let table = read(file)?;
+    let h = col(&table, file, "H")?;
+    let f = match col(&table, file, "F_retract") {
+        Ok(f) => f,
+        Err(_) => col(&table, file, "F")?,
+    };
+    let input = Dimensionless {
+        lambda_e,
+        lambda_t,
+        lambda_p: f64::INFINITY,
+        rf_bar: 100.0,
+        nu: 0.165,
+    };
+    let problem = MicroProblem::rescaled(Lj39, &input, DEFAULT_SPACING, Scheme::Collocation)?;
+    let h_max = h.last().copied().unwrap_or(10.0);
+    let branch = problem
+        .retraction(Some(h_max + 1.0), false, &mut ())?
+        .branch;
+    let ours: Vec<(f64, f64, bool)> = branch
+        .points
+        .iter()
+        .map(|p| (p.parameter - 1.0, p.outputs[0], p.stable.unwrap_or(true)))
+        .collect();
+    // The attached stable branch: up to the first fold (or all of it).
+    let attached: Vec<(f64, f64)> = ours
+        .iter()
+        .take_while(|p| p.2)
+        .map(|p| (p.0, p.1))
+        .collect();
+    let peak = (1..h.len()).find(|&k| f[k] < f[k - 1]).unwrap_or(h.len());
+    let deviation = (0..peak)
+        .filter_map(|k| Some((interpolate(&attached, h[k])? - f[k]).abs() / f[k].abs().max(0.1)))
+        .fold(0.0, f64::max);
+    Ok(MicroCurve {
+        file: file.to_string(),
+        lambdas: (lambda_e, lambda_t),
+        ours,
+        theirs: h.into_iter().zip(f).collect(),
+        deviation,
+    })
+}
+
+impl MicroCurve {
+    /// The report row.
+    pub fn row(&self, figure: &str) -> Row {
+        let peak = |v: &mut dyn Iterator<Item = f64>| v.fold(f64::NAN, f64::max);
+        Row {
+            figure: figure.into(),
+            item: format!("{}: retraction F(H)", self.file),
+            ours: peak(&mut self.ours.iter().map(|p| p.1)),
+            theirs: peak(&mut self.theirs.iter().map(|p| p.1)),
+            deviation: self.deviation,
+            tolerance: format!("{MICRO_TOL:.0e} of max(|F|, 0.1)"),
+            pass: self.deviation <= MICRO_TOL,
+        }
+    }
+
+    /// Write `H,F,stable` (ours) as CSV.
+    ///
+    /// # Errors
+    /// [`JobError::Output`].
+    pub fn write_csv(&self, dir: &Path) -> Result<(), JobError> {
+        let path = dir.join(self.file.replacen("_FH_", "_tabor_FH_", 1));
+        let fail = |e: std::io::Error| JobError::Output(format!("{}: {e}", path.display()));
+        let mut w = std::io::BufWriter::new(std::fs::File::create(&path).map_err(fail)?);
+        writeln!(w, "H,F,stable").map_err(fail)?;
+        for p in &self.ours {
+            writeln!(w, "{:.10e},{:.12e},{}", p.0, p.1, u8::from(p.2)).map_err(fail)?;
+        }
+        Ok(())
+    }
+
+    /// Our branch as plot series (solid stable runs, dashed unstable ones)
+    /// and their points (every 20th) as markers, scaled in x by `x_scale`.
+    pub fn series(&self, color: usize, x_scale: f64) -> Vec<Series> {
+        let mut runs: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
+        for &(h, f, stable) in &self.ours {
+            match runs.last_mut() {
+                Some((s, run)) if *s == stable => run.push((h * x_scale, f)),
+                _ => runs.push((stable, vec![(h * x_scale, f)])),
+            }
+        }
+        let label = format!(
+            "lambda_E = {}, lambda_T = {}",
+            self.lambdas.0, self.lambdas.1
+        );
+        let pick = |want: bool| {
+            runs.iter()
+                .filter(|(s, _)| *s == want)
+                .map(|(_, r)| r.clone())
+                .collect::<Vec<_>>()
+        };
+        vec![
+            Series {
+                label: format!("tabor {label}"),
+                segments: pick(true),
+                style: Style::Line,
+                color,
+            },
+            Series {
+                label: "tabor, unstable".into(),
+                segments: pick(false),
+                style: Style::Dashed,
+                color,
+            },
+            Series {
+                label: "authors".into(),
+                segments: vec![self
+                    .theirs
+                    .iter()
+                    .step_by(20)
+                    .map(|&(h, f)| (h * x_scale, f))
+                    .collect()],
+                style: Style::Markers,
+                color,
+            },
+        ]
+    }
+}
+
+/// The rigid curve against `file` (`H,Delta,F`): `(row, ours, theirs)`.
+///
+/// # Errors
+/// [`JobError::Input`] for unreadable data.
+pub fn rigid_curve(figure: &str, file: &str) -> Result<(Row, Series), JobError> {
+    let table = read(file)?;
+    let (h, f) = (col(&table, file, "H")?, col(&table, file, "F")?);
+    let ours: Vec<(f64, f64)> = h
+        .iter()
+        .map(|&h| (h, rigid_force(&Lj39, h + 1.0, 100.0)))
+        .collect();
+    let deviation = ours
+        .iter()
+        .zip(&f)
+        .map(|(o, t)| (o.1 - t).abs())
+        .fold(0.0, f64::max);
+    let row = Row {
+        figure: figure.into(),
+        item: format!("{file}: rigid F(H), closed form"),
+        ours: ours.iter().map(|p| p.1).fold(f64::NAN, f64::max),
+        theirs: f.iter().copied().fold(f64::NAN, f64::max),
+        deviation,
+        tolerance: format!("{RIGID_TOL:.0e} absolute"),
+        pass: deviation <= RIGID_TOL,
+    };
+    let series = Series {
+        label: "rigid membrane (Bradley)".into(),
+        segments: vec![ours],
+        style: Style::Dashed,
+        color: 9,
+    };
+    Ok((row, series))
+}
+
+/// The macro curve for Fig 4c/6c against `file` (`A_reconstructed,Delta_bar,F`).
+///
+/// # Errors
+/// [`JobError`] for unreadable data or a failed branch.
+pub fn macro_curve(
+    figure: &str,
+    file: &str,
+    input: MacroInput,
+    color: usize,
+) -> Result<(Row, Vec<Series>), JobError> {
+    let table = read(file)?;
+    let (d, f) = (col(&table, file, "Delta_bar")?, col(&table, file, "F")?);
+    let problem = MacroProblem::new(input, 400)?;
+    let rs = problem.problem.model().inner.rs_bar;
+    // Beyond the script's R̄_s/2.7: at large λ_E the peak lies further out.
+    let branch = problem.branch(rs / 1.2)?;
+    let mut stable: Vec<(f64, f64)> = branch
+        .points
+        .iter()
+        .filter(|p| p.stable)
+        .map(|p| (p.delta, p.f))
+        .collect();
+    stable.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let peak = f
+        .iter()
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map_or(0, |m| m.0);
+    // Their stable part: the samples after the peak (A ≥ A_c), by Δ̄.
+    let deviation = (peak..d.len())
+        .filter_map(|k| Some((interpolate(&stable, d[k])? - f[k]).abs()))
+        .fold(0.0, f64::max);
+    let row = Row {
+        figure: figure.into(),
+        item: format!("{file}: macro F(Delta_bar), stable part"),
+        ours: branch.pull_off.f_c,
+        theirs: f[peak],
+        deviation,
+        tolerance: format!("{MACRO_TOL:.0e} absolute"),
+        pass: deviation <= MACRO_TOL && branch.pull_off.f_c >= f[peak] - 1e-9,
+    };
+    let all: Vec<(f64, f64)> = branch.points.iter().map(|p| (p.delta, p.f)).collect();
+    let series = vec![
+        Series {
+            label: format!("tabor macro, Gamma = {:.3e}", input.gamma),
+            segments: vec![all],
+            style: Style::Dashed,
+            color,
+        },
+        Series {
+            label: "authors macro".into(),
+            segments: vec![d
+                .iter()
+                .zip(&f)
+                .step_by(10)
+                .map(|(&x, &y)| (x, y))
+                .collect()],
+            style: Style::Markers,
+            color,
+        },
+    ];
+    Ok((row, series))
+}
+
+/// Draw one F–H panel.
+///
+/// # Errors
+/// [`JobError::Output`].
+pub fn panel(
+    dir: &Path,
+    name: &str,
+    title: &str,
+    x_label: &str,
+    series: &[Series],
+) -> Result<(), JobError> {
+    line_plot(
+        &dir.join(name),
+        &Axes {
+            title,
+            x_label,
+            y_label: "F / (pi gamma R_s)",
+            x_log: false,
+        },
+        series,
+        &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],
+    )
+    .map_err(JobError::Output)
+}
