@@ -78,6 +78,16 @@ pub enum ModelError {
         /// The displacement asked for.
         delta: f64,
     },
+    /// The contact line reached the clamped edge: the sphere covers the
+    /// membrane, outside the range where the model (a free annulus between
+    /// contact line and clamp) holds.
+    #[error("contact radius {contact} reaches the clamped edge R_f = {rf}: the sphere covers the membrane (lambda too large for this R_f)")]
+    ContactAtEdge {
+        /// Contact radius reached.
+        contact: f64,
+        /// Membrane radius.
+        rf: f64,
+    },
     /// No pull-off point was found on the branch.
     #[error("no force maximum found on the retraction branch up to delta = {delta_reached}")]
     NoPullOff {

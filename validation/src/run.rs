@@ -493,7 +493,7 @@ pub enum Figure {
     Fig6,
     /// Fig 7, F_c against λ_p (3 sweeps).
     Fig7,
-    /// Fig 8a, F_c against λ (24 sweeps).
+    /// Fig 8: F_c against λ (24 sweeps) and the experiments of Yu et al.
     Fig8,
     /// Every figure above.
     All,
@@ -569,6 +569,9 @@ pub fn reproduce_job(figure: Figure, dir: &Path, jobs: usize) -> Result<(), JobE
             let done = pulloff_tables(part, dir, jobs, &progress)?;
             table_panels(part, dir, &done)?;
             rows.extend(done.iter().map(|r| r.row()));
+            if part == "8a" {
+                rows.extend(crate::reproduce::fig8b::reproduce(dir, &done)?);
+            }
         }
     }
     bar.finish_and_clear();

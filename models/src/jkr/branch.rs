@@ -256,6 +256,15 @@ impl MacroProblem {
     /// [`ModelError`] if a solve or the continuation fails, or no force
     /// maximum is found (raise `a_max`).
     pub fn branch(&self, a_max: f64) -> Result<MacroBranch, ModelError> {
+        self.branch_with_step(a_max, 0.05 * a_max)
+    }
+
+    /// [`MacroProblem::branch`] with steps in A of at most `max_step` (a
+    /// denser branch for comparisons against sampled curves).
+    ///
+    /// # Errors
+    /// As [`MacroProblem::branch`].
+    pub fn branch_with_step(&self, a_max: f64, max_step: f64) -> Result<MacroBranch, ModelError> {
         let rs_bar = self.problem.model().inner.rs_bar;
         let a0 = 1e-4 * rs_bar;
         let delta0 = self.delta0()?;
@@ -263,7 +272,7 @@ impl MacroProblem {
         let options = ContinuationOptions {
             step: StepControl {
                 initial: a0,
-                max: 0.05 * a_max,
+                max: max_step,
                 ..Default::default()
             },
             bounds: Bounds {
@@ -272,6 +281,10 @@ impl MacroProblem {
             },
             extrema: vec!["force".into()],
             max_steps: 2000,
+            // Steps measured in A: the Airy states scale with the pretension
+            // (Φ̄ ~ 𝒯 R̄, up to 10³ in Fig 6c) and would otherwise swamp the
+            // arclength, leaving A to creep.
+            theta: 1e-3,
             newton: self.newton.clone(),
             ..Default::default()
         };

@@ -34,6 +34,9 @@ pub const SPLIT_LAMBDA: f64 = 10.0;
 
 /// Smallest contact radius the split geometry follows.
 const MIN_CONTACT: f64 = 0.05;
+/// Largest contact radius, as a fraction of 𝓡_f, before the contact line
+/// is taken to have reached the clamp.
+const MAX_CONTACT: f64 = 0.95;
 
 /// A micro-model problem ready for retraction runs.
 #[derive(Clone, Debug)]
@@ -385,6 +388,15 @@ impl<L: TractionLaw> MicroProblem<L> {
             })
             .max_by(|a, b| a.1.solution.outputs[0].total_cmp(&b.1.solution.outputs[0]));
         let Some((kind, coarse)) = best else {
+            let rf = self.problem.model().inner.rf;
+            let contact = branch
+                .points
+                .iter()
+                .filter_map(|p| p.free.first().copied())
+                .fold(0.0, f64::max);
+            if self.geometry() == Geometry::Split && contact >= MAX_CONTACT * rf {
+                return Err(ModelError::ContactAtEdge { contact, rf });
+            }
             return Err(ModelError::NoPullOff {
                 delta_reached: branch
                     .points

@@ -5,6 +5,7 @@
 pub mod curves;
 pub mod fig3;
 pub mod fig5;
+pub mod fig8b;
 pub mod pulloff_table;
 mod report;
 

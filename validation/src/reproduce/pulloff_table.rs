@@ -10,7 +10,9 @@
 //! * 1e-2 for their dR = 0.1 runs (𝓡_f = 500 in Figs 6a and 7), "about
 //!   0.5 % off" with a contact radius of ~10 nodes;
 //! * 2e-3 (the issue's default 0.2 %) everywhere else (n = 5000 with the
-//!   first-order closure of Figs 7–8, H steps of 0.01–0.02).
+//!   first-order closure of Fig 7), plus, in Fig 8a, the sampling loss of
+//!   their H step of 0.02 at the sharp Bradley-side peaks: 2.8e-3 (see
+//!   [`FIG8_TOL`]).
 //!
 //! Points the authors mark invalid (`valid = 0`) or store as NaN (failed
 //! Newton runs) are computed but not compared, and so are points outside
@@ -27,6 +29,7 @@ use std::io::Write;
 use std::path::Path;
 
 use tabor_framework::prelude::Scheme;
+use tabor_models::error::ModelError;
 use tabor_models::micro::{sweep, SweepPoint, DEFAULT_SPACING};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::Lj39;
@@ -35,6 +38,11 @@ use super::report::Row;
 use crate::plot::{line_plot, Axes, Series, Style};
 use crate::reference::{reference_dir, Table};
 use crate::run::JobError;
+
+/// Fig 8a tolerance: 0.2 % plus the sampling loss of their H step of 0.02
+/// at the sharpest (Bradley) peak, |F''| ΔH²/8 = 32 · 0.02²/8 = 1.6e-3 of
+/// F ≈ 2, i.e. 8e-4 relative (F'' = −2 t′(1) = −32 for the rigid membrane).
+const FIG8_TOL: f64 = 2.8e-3;
 
 /// Poisson ratio of every authors' run (graphene).
 const NU: f64 = 0.165;
@@ -71,6 +79,8 @@ pub struct Reproduced {
     pub ours: Vec<Option<SweepPoint>>,
     /// First failure message, if any.
     pub failure: Option<String>,
+    /// Points outside the model's range (contact line at the clamp).
+    pub beyond_model: usize,
 }
 
 /// The value after `_key_` in a file name, e.g. `Rf` in `..._Rf_100_...`.
@@ -167,7 +177,7 @@ pub fn specs(figure: &'static str) -> Result<Vec<Spec>, JobError> {
                         .map(|k| input(le[k], lt[k], lp[k], rf))
                         .collect();
                     let n = le.len();
-                    ("lambda", lambda, inputs, 2e-3, vec![1.0; n])
+                    ("lambda", lambda, inputs, FIG8_TOL, vec![1.0; n])
                 }
             };
             let theirs = theirs
@@ -204,6 +214,7 @@ pub fn specs(figure: &'static str) -> Result<Vec<Spec>, JobError> {
 pub fn reproduce(spec: Spec, on_point: &(dyn Fn() -> bool + Sync)) -> Reproduced {
     let mut ours: Vec<Option<SweepPoint>> = Vec::with_capacity(spec.inputs.len());
     let mut failure = None;
+    let mut beyond_model = 0;
     let mut stopped = false;
     while ours.len() < spec.inputs.len() && !stopped {
         let from = ours.len();
@@ -218,16 +229,23 @@ pub fn reproduce(spec: Spec, on_point: &(dyn Fn() -> bool + Sync)) -> Reproduced
                 !stopped
             },
         );
-        if let Err(e) = result {
-            failure.get_or_insert_with(|| format!("{} = {}: {e}", spec.x_name, spec.x[ours.len()]));
-            ours.push(None);
-            stopped = !on_point();
+        match result {
+            Ok(_) => continue,
+            Err(ModelError::ContactAtEdge { .. }) => beyond_model += 1,
+            Err(e) => {
+                failure.get_or_insert_with(|| {
+                    format!("{} = {}: {e}", spec.x_name, spec.x[ours.len()])
+                });
+            }
         }
+        ours.push(None);
+        stopped = !on_point();
     }
     Reproduced {
         spec,
         ours,
         failure,
+        beyond_model,
     }
 }
 
@@ -265,8 +283,8 @@ impl Reproduced {
             Some(why) => format!("{} (FAILED: {why})", self.spec.file),
             None if !complete => format!("{} (stopped)", self.spec.file),
             None => format!(
-                "{}: F_c at {compared} points ({unresolved} beyond their grid)",
-                self.spec.file
+                "{}: F_c at {compared} points ({unresolved} beyond their grid, {} with the contact at the clamp)",
+                self.spec.file, self.beyond_model
             ),
         };
         Row {
