@@ -88,6 +88,15 @@ pub enum ModelError {
         /// Membrane radius.
         rf: f64,
     },
+    /// The force already falls from the first (most pressed-in) point of the
+    /// retraction: the maximum lies deeper than the model's start.
+    #[error("the force falls from the start of the retraction at delta = {delta_start} (F = {force}): the pull-off lies deeper than the pressed-in start")]
+    PeakBeforeStart {
+        /// Displacement of the first point.
+        delta_start: f64,
+        /// Force there.
+        force: f64,
+    },
     /// No pull-off point was found on the branch.
     #[error("no force maximum found on the retraction branch up to delta = {delta_reached}")]
     NoPullOff {

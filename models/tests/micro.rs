@@ -83,59 +83,69 @@ fn five_parameter_and_rescaled_forms_give_the_same_force() {
     }
 }
 
-#[test]
-fn jacobian_matches_finite_differences_for_every_law() {
-    fn check<L: tabor_models::traction::TractionLaw>(law: L) {
-        let mut problem =
-            MicroProblem::rescaled(law, &dimensionless(2.0, 10.0), 1.0, Scheme::Collocation)
-                .unwrap()
-                .problem;
-        problem.set("pretension", 0.3).unwrap();
-        problem.free("delta").unwrap();
-        problem.prescribe("force", 1.0).unwrap();
-        let active = problem.free_parameters().to_vec();
-        let system = problem.discretised(&active);
-        let nodes = problem.mesh.nodes().to_vec();
-        let m = problem.model().states();
-        let mut u = Vec::new();
-        for (i, &r) in nodes.iter().enumerate() {
-            let w = 0.2 * (1.0 - (r / 10.0).powi(2)) + 0.01 * (i % 3) as f64;
-            u.extend_from_slice(&[
-                w,
-                -0.04 * r / 10.0,
-                0.5 + 0.01 * r,
-                -0.002,
-                0.1 * r,
-                0.05 * r,
-            ]);
-        }
-        assert_eq!(u.len(), nodes.len() * m);
-        u.push(1.3);
-        let err = check_jacobian(&system, &u);
-        assert!(err < 1e-6, "{err:e}");
-        let _ = param::DELTA;
-    }
-    check(Lj39);
-    check(Morse::new(0.7).unwrap());
-}
-
-#[test]
-fn split_geometry_jacobian_matches_finite_differences() {
-    let mut problem =
-        MicroProblem::rescaled(Lj39, &dimensionless(20.0, 10.0), 0.5, Scheme::Collocation)
-            .unwrap()
-            .problem;
+/// Largest relative difference between the dual-number and the
+/// finite-difference Jacobian of the force-controlled problem (Δ free,
+/// F = 1 prescribed, pretension 0.3) at λ_E on 𝓡_f = 10, at the state
+/// `state(i, x)` per node and the free parameters `free`.
+fn jacobian_error<L: tabor_models::traction::TractionLaw>(
+    law: L,
+    lambda_e: f64,
+    spacing: f64,
+    state: impl Fn(usize, f64) -> Vec<f64>,
+    free: &[f64],
+) -> f64 {
+    let mut problem = MicroProblem::rescaled(
+        law,
+        &dimensionless(lambda_e, 10.0),
+        spacing,
+        Scheme::Collocation,
+    )
+    .unwrap()
+    .problem;
     problem.set("pretension", 0.3).unwrap();
     problem.free("delta").unwrap();
     problem.prescribe("force", 1.0).unwrap();
     let active = problem.free_parameters().to_vec();
     let system = problem.discretised(&active);
     let nodes = problem.mesh.nodes().to_vec();
-    let m = problem.model().states();
-    let mut u = Vec::new();
-    for (i, &x) in nodes.iter().enumerate() {
+    let mut u: Vec<f64> = nodes
+        .iter()
+        .enumerate()
+        .flat_map(|(i, &x)| state(i, x))
+        .collect();
+    assert_eq!(u.len(), nodes.len() * problem.model().states());
+    u.extend_from_slice(free);
+    check_jacobian(&system, &u)
+}
+
+#[test]
+fn jacobian_matches_finite_differences_for_every_law() {
+    // Disc: (W, W', N, N', force, energy) at R, then Δ.
+    let state = |i: usize, r: f64| {
+        let w = 0.2 * (1.0 - (r / 10.0).powi(2)) + 0.01 * (i % 3) as f64;
+        vec![
+            w,
+            -0.04 * r / 10.0,
+            0.5 + 0.01 * r,
+            -0.002,
+            0.1 * r,
+            0.05 * r,
+        ]
+    };
+    let err = jacobian_error(Lj39, 2.0, 1.0, state, &[1.3]);
+    assert!(err < 1e-6, "{err:e}");
+    let err = jacobian_error(Morse::new(0.7).unwrap(), 2.0, 1.0, state, &[1.3]);
+    assert!(err < 1e-6, "{err:e}");
+    let _ = param::DELTA;
+}
+
+#[test]
+fn split_geometry_jacobian_matches_finite_differences() {
+    // Split: inside then outside (W, W', N, N'), the integrals, at ξ; then
+    // the contact radius and Δ.
+    let state = |i: usize, x: f64| {
         let wiggle = 0.01 * (i % 3) as f64;
-        u.extend_from_slice(&[
+        vec![
             0.2 + wiggle,
             -0.04 * x,
             0.5 + 0.01 * x,
@@ -146,11 +156,9 @@ fn split_geometry_jacobian_matches_finite_differences() {
             0.001,
             0.1 * x,
             0.05 * x,
-        ]);
-    }
-    assert_eq!(u.len(), nodes.len() * m);
-    u.extend_from_slice(&[2.0, 1.3]); // contact radius, delta
-    let err = check_jacobian(&system, &u);
+        ]
+    };
+    let err = jacobian_error(Lj39, 20.0, 0.5, state, &[2.0, 1.3]);
     assert!(err < 1e-6, "{err:e}");
 }
 

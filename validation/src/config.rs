@@ -32,6 +32,7 @@ nu = 0.165            # Poisson ratio (optional, graphene)
 # to = 1.0
 # points = 11
 # out = "sweep.csv"
+# jobs = 2                 # optional: parallel pieces (default: all cores)
 "#;
 
 /// A parsed configuration file.
@@ -68,6 +69,9 @@ pub struct SweepConfig {
     pub points: usize,
     /// CSV output.
     pub out: String,
+    /// Parallel jobs (default: all cores).
+    #[serde(default)]
+    pub jobs: Option<usize>,
 }
 
 /// Units accepted for each kind of quantity, with their factor to SI.

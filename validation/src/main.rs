@@ -52,6 +52,9 @@ enum Command {
         /// CSV output, written point by point.
         #[arg(long)]
         out: PathBuf,
+        /// Parallel jobs (contiguous pieces of the range); default: all cores.
+        #[arg(long)]
+        jobs: Option<usize>,
     },
     /// Run the job described by a TOML file (quantities with units; optional sweep).
     Run {
@@ -157,6 +160,12 @@ struct Params {
 
 impl Params {
     fn input(&self) -> Result<Input, JobError> {
+        let si = [self.et, self.gamma, self.rs, self.rf, self.z0];
+        if self.lambda_e.is_some() && si.iter().any(Option::is_some) {
+            return Err(JobError::Input(
+                "give either the dimensionless input (--lambda-e, --rf-bar) or the SI input (--et, --gamma, --rs, --rf, --z0), not both".into(),
+            ));
+        }
         if let Some(lambda_e) = self.lambda_e {
             return Input::from_lambdas(
                 lambda_e,
@@ -266,13 +275,20 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             points,
             params,
             out,
+            jobs,
         }) => {
             let mut base = params.clone();
             if base.lambda_e.is_none() {
                 base.lambda_e = Some(from);
             }
             let input = base.input()?;
-            run::sweep_job(input.dimensionless, parameter, from, to, points, &out)
+            run::sweep_job(
+                input.dimensionless,
+                parameter,
+                (from, to, points),
+                &out,
+                run::jobs(jobs)?,
+            )
         }
         Some(Command::Reproduce { figure, out, jobs }) => {
             run::reproduce_job(figure, &out, run::jobs(jobs)?)
@@ -288,10 +304,9 @@ fn execute(cli: Cli) -> Result<(), JobError> {
                 Some(sweep) => run::sweep_job(
                     input.dimensionless,
                     sweep.swept()?,
-                    sweep.from,
-                    sweep.to,
-                    sweep.points,
+                    (sweep.from, sweep.to, sweep.points),
                     std::path::Path::new(&sweep.out),
+                    run::jobs(sweep.jobs)?,
                 ),
                 None => print_pull_off(&input),
             }
@@ -316,6 +331,11 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             run::macro_job(input, a_max, json, out.as_deref())
         }
         Some(Command::Curve { params, h_max, out }) => {
+            if let Some(h) = h_max.filter(|h| !(h.is_finite() && *h > -0.2)) {
+                return Err(JobError::Input(format!(
+                    "h_max = {h} is outside (-0.2, inf) (the branch starts at H = -0.2)"
+                )));
+            }
             let points = run::curve(&params.input()?, h_max)?;
             run::write_curve_csv(&out, &points)?;
             println!("wrote {} ({} points)", out.display(), points.len());

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use tabor_framework::prelude::*;
 use tabor_models::error::ModelError;
-use tabor_models::micro::{MicroProblem, PullOff, DEFAULT_SPACING};
+use tabor_models::micro::{MicroProblem, PullOff, SweepPoint, DEFAULT_SPACING};
 use tabor_models::tabor::{Dimensionless, Regime, SiInput};
 use tabor_models::traction::Lj39;
 
@@ -39,6 +39,8 @@ impl From<ModelError> for JobError {
     fn from(e: ModelError) -> Self {
         match e {
             ModelError::Parameter(p) => Self::Input(p.to_string()),
+            // Out of the range where the model holds: bad input, not a failure.
+            e @ ModelError::ContactAtEdge { .. } => Self::Input(e.to_string()),
             other => Self::Solver(other.to_string()),
         }
     }
@@ -413,18 +415,22 @@ pub fn sweep_inputs(
 }
 
 /// Sweep and write `swept,lambda,F_c,F_c_error,H_c,warm` row by row, with a
-/// progress bar on a terminal; Ctrl-C stops after the current point and
+/// progress bar on a terminal; Ctrl-C stops after the current points and
 /// keeps the rows written.
 ///
+/// With `jobs > 1` the range is cut into `jobs` contiguous pieces swept in
+/// parallel (each warm-started within itself, its first point cold); rows
+/// are still written in order, each as soon as all before it are done.
+///
 /// # Errors
-/// [`JobError`] for bad input, unwritable output or a failed point.
+/// [`JobError`] for bad input, unwritable output or a failed point (the rows
+/// before it are kept).
 pub fn sweep_job(
     base: Dimensionless,
     parameter: Swept,
-    from: f64,
-    to: f64,
-    points: usize,
+    (from, to, points): (f64, f64, usize),
     out: &Path,
+    jobs: usize,
 ) -> Result<(), JobError> {
     let inputs = sweep_inputs(base, parameter, from, to, points)?;
     let fail = |e: std::io::Error| JobError::Output(format!("{}: {e}", out.display()));
@@ -436,45 +442,93 @@ pub fn sweep_job(
     };
     writeln!(file, "{name},lambda,F_c,F_c_error,H_c,warm").map_err(fail)?;
     file.flush().map_err(fail)?;
-    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    let stop = std::sync::Arc::new(stop);
     let flag = stop.clone();
     // A second handler cannot be installed in the same process; ignore that case.
     let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::SeqCst));
     let bar = indicatif::ProgressBar::new(inputs.len() as u64);
-    let mut io_error = None;
-    let result =
-        tabor_models::micro::sweep(&Lj39, &inputs, DEFAULT_SPACING, Scheme::Collocation, |p| {
-            let value = match parameter {
-                Swept::LambdaE => p.input.lambda_e,
-                Swept::LambdaT => p.input.lambda_t,
-                Swept::LambdaP => p.input.lambda_p,
-            };
-            let row = writeln!(
-                file,
-                "{value:.10e},{:.10e},{:.12e},{:.3e},{:.8e},{}",
-                p.lambda,
-                p.pull_off.f_c,
-                p.pull_off.f_c_error,
-                p.pull_off.h_c,
-                u8::from(p.warm)
-            )
-            .and_then(|_| file.flush());
-            if let Err(e) = row {
-                io_error = Some(e);
-                return false;
+    let piece = inputs.len().div_ceil(jobs.max(1));
+    let (tx, rx) = std::sync::mpsc::channel::<(usize, Result<SweepPoint, String>)>();
+    let mut written = 0;
+    let mut failure: Option<JobError> = None;
+    std::thread::scope(|scope| {
+        for (c, chunk) in inputs.chunks(piece).enumerate() {
+            let (tx, stop) = (tx.clone(), &stop);
+            scope.spawn(move || {
+                let mut k = c * piece;
+                let result = tabor_models::micro::sweep(
+                    &Lj39,
+                    chunk,
+                    DEFAULT_SPACING,
+                    Scheme::Collocation,
+                    |p| {
+                        let sent = tx.send((k, Ok(p.clone()))).is_ok();
+                        k += 1;
+                        sent && !stop.load(std::sync::atomic::Ordering::SeqCst)
+                    },
+                );
+                if let Err(e) = result {
+                    let _ = tx.send((k, Err(e.to_string())));
+                }
+            });
+        }
+        drop(tx);
+        let mut pending = std::collections::BTreeMap::new();
+        for (k, result) in rx {
+            pending.insert(k, result);
+            while failure.is_none() {
+                let Some(result) = pending.remove(&written) else {
+                    break;
+                };
+                match result {
+                    Ok(p) => {
+                        let value = match parameter {
+                            Swept::LambdaE => p.input.lambda_e,
+                            Swept::LambdaT => p.input.lambda_t,
+                            Swept::LambdaP => p.input.lambda_p,
+                        };
+                        let row = writeln!(
+                            file,
+                            "{value:.10e},{:.10e},{:.12e},{:.3e},{:.8e},{}",
+                            p.lambda,
+                            p.pull_off.f_c,
+                            p.pull_off.f_c_error,
+                            p.pull_off.h_c,
+                            u8::from(p.warm)
+                        )
+                        .and_then(|_| file.flush());
+                        match row {
+                            Ok(()) => {
+                                written += 1;
+                                bar.inc(1);
+                            }
+                            Err(e) => {
+                                stop.store(true, std::sync::atomic::Ordering::SeqCst);
+                                failure = Some(fail(e));
+                            }
+                        }
+                    }
+                    Err(e) => {
+                        stop.store(true, std::sync::atomic::Ordering::SeqCst);
+                        failure = Some(JobError::Solver(format!(
+                            "point {} of the sweep: {e} (the {written} rows before it are in {})",
+                            written + 1,
+                            out.display()
+                        )));
+                    }
+                }
             }
-            bar.inc(1);
-            !stop.load(std::sync::atomic::Ordering::SeqCst)
-        });
+        }
+    });
     bar.finish_and_clear();
-    if let Some(e) = io_error {
-        return Err(fail(e));
+    if let Some(e) = failure {
+        return Err(e);
     }
-    let done = result?;
     println!(
         "wrote {} ({} of {} points)",
         out.display(),
-        done.len(),
+        written,
         inputs.len()
     );
     Ok(())

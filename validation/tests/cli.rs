@@ -125,14 +125,19 @@ fn bad_inputs_exit_2_with_a_named_parameter() {
         (&["frobnicate"], "unrecognized subcommand"),
     ];
     for (args, message) in cases {
-        let (code, _, err) = tabor(args);
-        assert_eq!(code, 2, "{args:?}: {err}");
-        assert!(
-            err.contains(message),
-            "{args:?}: expected `{message}` in `{err}`"
-        );
-        assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+        assert_rejected(args, message);
     }
+}
+
+/// `tabor args` exits 2 with `message` on stderr, and does not panic.
+fn assert_rejected(args: &[&str], message: &str) {
+    let (code, _, err) = tabor(args);
+    assert_eq!(code, 2, "{args:?}: {err}");
+    assert!(
+        err.contains(message),
+        "{args:?}: expected `{message}` in `{err}`"
+    );
+    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
 }
 
 #[test]
@@ -155,13 +160,7 @@ fn config_files_errors_exit_2_and_the_template_runs() {
         (dir.join("absent.toml").display().to_string(), "absent.toml"),
     ];
     for (path, message) in &cases {
-        let (code, _, err) = tabor(&["run", path]);
-        assert_eq!(code, 2, "{path}: {err}");
-        assert!(
-            err.contains(message),
-            "{path}: expected `{message}` in `{err}`"
-        );
-        assert!(!err.contains("panicked"));
+        assert_rejected(&["run", path], message);
     }
     let (code, template, _) = tabor(&["example-config"]);
     assert_eq!(code, 0);
@@ -169,4 +168,209 @@ fn config_files_errors_exit_2_and_the_template_runs() {
     let (code, out, err) = tabor(&["run", &path]);
     assert_eq!(code, 0, "{err}");
     assert!(out.contains("F_c / (pi gamma R_s)"), "{out}");
+}
+
+/// Every flag of every command with a bad value: exit 2 and the parameter
+/// named (or clap's message for a malformed one), never a panic.
+#[test]
+fn every_flag_rejects_bad_values() {
+    let si = [
+        "--et", "340", "--gamma", "0.2", "--rs", "4e-7", "--rf", "2e-6", "--z0", "1e-9",
+    ];
+    // SI input with one flag replaced (or added) by `extra = [flag, value]`
+    // or `[flag=value]`.
+    let with = |extra: &[&'static str]| -> Vec<&'static str> {
+        let flag = extra[0].split('=').next().unwrap_or(extra[0]);
+        let mut v = vec!["pulloff"];
+        let mut k = 0;
+        while k < si.len() {
+            if si[k] == flag {
+                k += 2;
+                continue;
+            }
+            v.push(si[k]);
+            k += 1;
+        }
+        v.extend(extra);
+        v
+    };
+    let dimensionless = |cmd: &'static str, extra: &[&'static str]| -> Vec<&'static str> {
+        let mut v = vec![cmd, "--lambda-e", "1", "--rf-bar", "100"];
+        v.extend(extra);
+        v
+    };
+    let sweep = |extra: &[&'static str]| -> Vec<&'static str> {
+        let mut v = vec![
+            "sweep",
+            "lambda-e",
+            "--rf-bar",
+            "100",
+            "--out",
+            "/tmp/tabor-never.csv",
+        ];
+        v.extend(extra);
+        v
+    };
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            dimensionless("pulloff", &["--lambda-t", "0"]),
+            "lambda_t = 0 is outside",
+        ),
+        (
+            dimensionless("pulloff", &["--lambda-p", "-2"]),
+            "lambda_p = -2 is outside",
+        ),
+        (dimensionless("pulloff", &["--et", "340"]), "not both"),
+        (
+            dimensionless("pulloff", &["--json", "--nu", "nan"]),
+            "nu = NaN is outside",
+        ),
+        (
+            with(&["--gamma", "-0.2"]),
+            "gamma = -0.2 is outside (0, inf)",
+        ),
+        (with(&["--rf", "0"]), "rf = 0 is outside (0, inf)"),
+        (with(&["--z0=-1e-9"]), "z0 = -0.000000001 is outside"),
+        (with(&["--p", "-5"]), "p = -5 is outside [0, inf)"),
+        (with(&["--t-pre", "nan"]), "t_pre = NaN"),
+        (with(&["--nu", "-1"]), "nu = -1 is outside (-1, 0.5)"),
+        (
+            sweep(&["--from", "-1", "--to", "1"]),
+            "lambda_e = -1 is outside",
+        ),
+        (
+            sweep(&["--from", "0.1", "--to", "inf"]),
+            "to = inf is outside (0, inf)",
+        ),
+        (
+            sweep(&["--from", "0.1", "--to", "1", "--points", "1"]),
+            "points = 1 is outside [2, inf)",
+        ),
+        (
+            sweep(&["--from", "0.1", "--to", "1", "--jobs", "0"]),
+            "jobs = 0 is outside [1, inf)",
+        ),
+        (
+            vec![
+                "sweep", "lambda-q", "--from", "0.1", "--to", "1", "--rf-bar", "100", "--out",
+                "x.csv",
+            ],
+            "invalid value 'lambda-q'",
+        ),
+        (
+            vec![
+                "sweep", "lambda-e", "--from", "0.1", "--to", "1", "--rf-bar", "100",
+            ],
+            "--out <OUT>",
+        ),
+        (
+            dimensionless(
+                "curve",
+                &["--out", "/tmp/tabor-never.csv", "--h-max", "nan"],
+            ),
+            "h_max = NaN is outside (-0.2, inf)",
+        ),
+        (
+            dimensionless("curve", &["--out", "/tmp/tabor-never.csv", "--h-max", "-1"]),
+            "h_max = -1 is outside",
+        ),
+        (dimensionless("curve", &[]), "--out <OUT>"),
+        (
+            vec!["macro", "--gamma", "-1", "--alpha", "0.1"],
+            "gamma = -1 is outside (0, inf)",
+        ),
+        (
+            vec!["macro", "--gamma", "0.05", "--alpha", "0"],
+            "alpha = 0 is outside",
+        ),
+        (
+            vec![
+                "macro", "--gamma", "0.05", "--alpha", "0.1", "--t-pre", "-1",
+            ],
+            "t_pre = -1 is outside [0, inf)",
+        ),
+        (
+            vec!["macro", "--gamma", "0.05", "--alpha", "0.1", "--p", "-1"],
+            "p = -1 is outside [0, inf)",
+        ),
+        (
+            vec!["macro", "--gamma", "0.05", "--alpha", "0.1", "--nu", "0.6"],
+            "nu = 0.6 is outside (-1, 0.5)",
+        ),
+        (
+            vec![
+                "macro", "--gamma", "0.05", "--alpha", "0.1", "--a-max", "-1",
+            ],
+            "a_max = -1 is outside",
+        ),
+        (vec!["macro", "--alpha", "0.1"], "--gamma <GAMMA>"),
+        (vec!["reproduce", "fig9"], "invalid value 'fig9'"),
+        (
+            vec!["reproduce", "fig3", "--jobs", "0"],
+            "jobs = 0 is outside [1, inf)",
+        ),
+        (vec!["run"], "<FILE>"),
+    ];
+    for (args, message) in &cases {
+        assert_rejected(args, message);
+    }
+}
+
+/// Every config key with a bad value: exit 2, the key named.
+#[test]
+fn every_config_key_rejects_bad_values() {
+    let dir = std::env::temp_dir().join(format!("tabor-keys-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let si =
+        "et = \"340 N/m\"\ngamma = \"0.2 J/m2\"\nrs = \"400 nm\"\nrf = \"2 um\"\nz0 = \"1 nm\"\n";
+    let dimensionless = "lambda_e = 1.0\nrf_bar = 100\n";
+    let sweep = "[sweep]\nparameter = \"lambda-e\"\nfrom = 0.1\nto = 1\npoints = 3\nout = \"/tmp/tabor-never.csv\"\n";
+    let cases: Vec<(String, &str)> = vec![
+        (si.replace("340 N/m", "-340 N/m"), "et = -340"),
+        (si.replace("0.2 J/m2", "0 J/m2"), "gamma = 0"),
+        (si.replace("400 nm", "0 nm"), "rs = 0"),
+        (si.replace("2 um", "-2 um"), "rf = -0.000002"),
+        (si.replace("1 nm", "1 kPa"), "unknown unit `kPa`"),
+        (format!("{si}t_pre = \"-1 N/m\"\n"), "t_pre = -1"),
+        (format!("{si}p = \"-2 kPa\"\n"), "p = -2000"),
+        (format!("{si}nu = 0.5\n"), "nu = 0.5 is outside"),
+        (
+            dimensionless.replace("1.0", "1e12"),
+            "lambda_e = 1000000000000",
+        ),
+        (dimensionless.replace("100", "0"), "rf_bar = 0"),
+        (format!("{dimensionless}lambda_t = 0\n"), "lambda_t = 0"),
+        (format!("{dimensionless}lambda_p = -1\n"), "lambda_p = -1"),
+        (
+            format!(
+                "{dimensionless}{}",
+                sweep.replace("from = 0.1", "from = -1")
+            ),
+            "from = -1 is outside (0, inf)",
+        ),
+        (
+            format!("{dimensionless}{}", sweep.replace("to = 1", "to = 0")),
+            "to = 0",
+        ),
+        (
+            format!(
+                "{dimensionless}{}",
+                sweep.replace("points = 3", "points = 1")
+            ),
+            "points = 1",
+        ),
+        (format!("{dimensionless}{}jobs = 0\n", sweep), "jobs = 0"),
+        (
+            format!(
+                "{dimensionless}{}",
+                sweep.replace("out = \"/tmp/tabor-never.csv\"\n", "")
+            ),
+            "missing field `out`",
+        ),
+    ];
+    for (k, (text, message)) in cases.iter().enumerate() {
+        let path = dir.join(format!("case{k}.toml"));
+        std::fs::write(&path, text).unwrap();
+        assert_rejected(&["run", &path.display().to_string()], message);
+    }
 }

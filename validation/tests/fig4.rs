@@ -81,16 +81,17 @@ fn fig4b_jump_out_lambda_e_0_1() {
     );
 }
 
-#[test]
-fn fig4a_sweep_by_warm_started_fold_solves() {
+/// A warm-started λ_E sweep at 𝓡_f = 100 over `10^exponents`, each point
+/// checked against the authors' Fig 4a value (and its error estimate).
+fn sweep_against_fig4a(exponents: &[f64]) -> Vec<tabor_models::micro::SweepPoint> {
     let table = Table::read("fig4a_Fc_vs_lambdaE_Rf_100_Rs_20.csv").unwrap();
     let (le, fc) = (
         table.column("lambda_E").unwrap(),
         table.column("F_c").unwrap(),
     );
-    let inputs: Vec<Dimensionless> = [-2.0, -1.5, -1.0, -0.5, 0.0]
+    let inputs: Vec<Dimensionless> = exponents
         .iter()
-        .map(|e: &f64| Dimensionless {
+        .map(|e| Dimensionless {
             lambda_e: 10f64.powf(*e),
             lambda_t: f64::INFINITY,
             lambda_p: f64::INFINITY,
@@ -101,50 +102,6 @@ fn fig4a_sweep_by_warm_started_fold_solves() {
     let points =
         tabor_models::micro::sweep(&Lj39, &inputs, 0.05, Scheme::Collocation, |_| true).unwrap();
     assert_eq!(points.len(), inputs.len());
-    assert!(
-        points[1..].iter().all(|p| p.warm),
-        "every point after the first is warm-started"
-    );
-    for p in &points {
-        let i = le
-            .iter()
-            .position(|v| (v / p.input.lambda_e - 1.0).abs() < 1e-6)
-            .unwrap();
-        let rel = (p.pull_off.f_c - fc[i]).abs() / fc[i];
-        eprintln!(
-            "lambda_E = {:.4}: F_c {:.7} ({:.7}), rel {rel:.1e}, warm {}",
-            p.input.lambda_e, p.pull_off.f_c, fc[i], p.warm
-        );
-        assert!(rel < FC_RTOL);
-    }
-    // A warm-started fold is the same discrete fold as a cold one.
-    let cold = problem(0.1, 100.0).pull_off(&mut ()).unwrap().f_c;
-    assert!(
-        (points[2].pull_off.f_c - cold).abs() < 1e-9,
-        "{} vs {cold}",
-        points[2].pull_off.f_c
-    );
-}
-
-#[test]
-fn fig4a_large_lambda_e_sweep_on_the_split_geometry() {
-    let table = Table::read("fig4a_Fc_vs_lambdaE_Rf_100_Rs_20.csv").unwrap();
-    let (le, fc) = (
-        table.column("lambda_E").unwrap(),
-        table.column("F_c").unwrap(),
-    );
-    let inputs: Vec<Dimensionless> = [1.0, 1.2, 1.4, 1.6, 1.8, 2.0]
-        .iter()
-        .map(|e: &f64| Dimensionless {
-            lambda_e: 10f64.powf(*e),
-            lambda_t: f64::INFINITY,
-            lambda_p: f64::INFINITY,
-            rf_bar: 100.0,
-            nu: 0.165,
-        })
-        .collect();
-    let points =
-        tabor_models::micro::sweep(&Lj39, &inputs, 0.05, Scheme::Collocation, |_| true).unwrap();
     for p in &points {
         let i = le
             .iter()
@@ -161,12 +118,30 @@ fn fig4a_large_lambda_e_sweep_on_the_split_geometry() {
             p.pull_off.mesh_points
         );
         assert!(rel < FC_RTOL);
-        assert!(
-            p.pull_off.f_c_error < 1e-6,
-            "error estimate {}",
-            p.pull_off.f_c_error
-        );
+        assert!(p.pull_off.f_c_error < 1e-6 * p.pull_off.f_c);
     }
+    points
+}
+
+#[test]
+fn fig4a_sweep_by_warm_started_fold_solves() {
+    let points = sweep_against_fig4a(&[-2.0, -1.5, -1.0, -0.5, 0.0]);
+    assert!(
+        points[1..].iter().all(|p| p.warm),
+        "every point after the first is warm-started"
+    );
+    // A warm-started fold is the same discrete fold as a cold one.
+    let cold = problem(0.1, 100.0).pull_off(&mut ()).unwrap().f_c;
+    assert!(
+        (points[2].pull_off.f_c - cold).abs() < 1e-9,
+        "{} vs {cold}",
+        points[2].pull_off.f_c
+    );
+}
+
+#[test]
+fn fig4a_large_lambda_e_sweep_on_the_split_geometry() {
+    let points = sweep_against_fig4a(&[1.0, 1.2, 1.4, 1.6, 1.8, 2.0]);
     assert!(points[1..].iter().all(|p| p.warm));
 }
 

@@ -66,8 +66,11 @@ fn rigid_and_macro_curves() {
 
 #[test]
 fn fig6b_retraction_lambda_e_1000_lambda_t_0_1() {
-    let c =
-        curves::micro_curve("fig6b_FH_lambdaE_1000_lambdaT_0.1_Rf_100.csv", 1000.0, 0.1).unwrap();
+    let c = curves::micro_curve(
+        "fig6b_FH_lambdaE_1000_lambdaT_0.1_Rf_100.csv",
+        &tabor_validation::reproduce::fh_input(1000.0, 0.1),
+    )
+    .unwrap();
     let row = c.row("6b");
     eprintln!("{}: {:.2e}", row.item, row.deviation);
     assert!(row.pass, "{:.2e}", row.deviation);

@@ -397,6 +397,17 @@ impl<L: TractionLaw> MicroProblem<L> {
             if self.geometry() == Geometry::Split && contact >= MAX_CONTACT * rf {
                 return Err(ModelError::ContactAtEdge { contact, rf });
             }
+            let falls = |w: &[BranchPoint]| w[1].outputs[0] < w[0].outputs[0];
+            if let Some(first) = branch.points.first() {
+                if retraction.direction == Direction::Increasing
+                    && branch.points.windows(2).take(3).all(falls)
+                {
+                    return Err(ModelError::PeakBeforeStart {
+                        delta_start: first.parameter,
+                        force: first.outputs[0],
+                    });
+                }
+            }
             return Err(ModelError::NoPullOff {
                 delta_reached: branch
                     .points

@@ -84,25 +84,18 @@ fn interpolate(points: &[(f64, f64)], x: f64) -> Option<f64> {
     Some(y0 * l0 + y1 * l1 + y2 * l2)
 }
 
-/// Our retraction for (λ_E, λ_T) at 𝓡_f = 100 compared with `file`.
+/// Our retraction for `input` compared with `file`.
 ///
 /// # Errors
 /// [`JobError`] for unreadable data or a failed branch.
-pub fn micro_curve(file: &str, lambda_e: f64, lambda_t: f64) -> Result<MicroCurve, JobError> {
+pub fn micro_curve(file: &str, input: &Dimensionless) -> Result<MicroCurve, JobError> {
     let table = read(file)?;
     let h = col(&table, file, "H")?;
     let f = match col(&table, file, "F_retract") {
         Ok(f) => f,
         Err(_) => col(&table, file, "F")?,
     };
-    let input = Dimensionless {
-        lambda_e,
-        lambda_t,
-        lambda_p: f64::INFINITY,
-        rf_bar: 100.0,
-        nu: 0.165,
-    };
-    let problem = MicroProblem::rescaled(Lj39, &input, DEFAULT_SPACING, Scheme::Collocation)?;
+    let problem = MicroProblem::rescaled(Lj39, input, DEFAULT_SPACING, Scheme::Collocation)?;
     let h_max = h.last().copied().unwrap_or(10.0);
     let branch = problem
         .retraction(Some(h_max + 1.0), false, &mut ())?
@@ -126,7 +119,7 @@ pub fn micro_curve(file: &str, lambda_e: f64, lambda_t: f64) -> Result<MicroCurv
         .fold(0.0, f64::max);
     Ok(MicroCurve {
         file: file.to_string(),
-        lambdas: (lambda_e, lambda_t),
+        lambdas: (input.lambda_e, input.lambda_t),
         ours,
         theirs,
         deviation,

@@ -168,7 +168,7 @@ pub fn force_curves(
     let done: Vec<curves::MicroCurve> = pool.install(|| {
         runs.par_iter()
             .map(|(_, file, le, lt)| {
-                let c = micro_curve(file, *le, *lt)?;
+                let c = micro_curve(file, &fh_input(*le, *lt))?;
                 c.write_csv(dir)?;
                 progress.tick();
                 Ok(c)
@@ -242,7 +242,7 @@ pub fn force_curves(
 }
 
 /// λ_E and λ_T at 𝓡_f = 100 without pressure (the F–H runs).
-fn fh_input(lambda_e: f64, lambda_t: f64) -> Dimensionless {
+pub fn fh_input(lambda_e: f64, lambda_t: f64) -> Dimensionless {
     Dimensionless {
         lambda_e,
         lambda_t,

@@ -24,6 +24,12 @@
 //!   degrade just before their runs fail (Fig 4a, 𝓡_f = 20, λ_E = 79: 1.3e-3
 //!   below ours, then garbage; Fig 6a, 𝓡_f = 20, λ_T = 251: 3e-3, then NaN),
 //!   while ours are unchanged to 1e-6 at half our spacing.
+//!
+//! Points where our model reports that it does not apply (the contact line
+//! reaching the clamp, or, on a small pressurized membrane, the force
+//! already falling from the pressed-in start, so that the maximum lies
+//! deeper; the authors' "first decrease" then returns their first step) are
+//! counted in the report instead of compared.
 
 use std::io::Write;
 use std::path::Path;
@@ -79,7 +85,8 @@ pub struct Reproduced {
     pub ours: Vec<Option<SweepPoint>>,
     /// First failure message, if any.
     pub failure: Option<String>,
-    /// Points outside the model's range (contact line at the clamp).
+    /// Points outside the model's range: the contact line at the clamp, or
+    /// the force maximum deeper than the pressed-in start.
     pub beyond_model: usize,
 }
 
@@ -231,7 +238,9 @@ pub fn reproduce(spec: Spec, on_point: &(dyn Fn() -> bool + Sync)) -> Reproduced
         );
         match result {
             Ok(_) => continue,
-            Err(ModelError::ContactAtEdge { .. }) => beyond_model += 1,
+            Err(ModelError::ContactAtEdge { .. } | ModelError::PeakBeforeStart { .. }) => {
+                beyond_model += 1
+            }
             Err(e) => {
                 failure.get_or_insert_with(|| {
                     format!("{} = {}: {e}", spec.x_name, spec.x[ours.len()])
@@ -283,7 +292,7 @@ impl Reproduced {
             Some(why) => format!("{} (FAILED: {why})", self.spec.file),
             None if !complete => format!("{} (stopped)", self.spec.file),
             None => format!(
-                "{}: F_c at {compared} points ({unresolved} beyond their grid, {} with the contact at the clamp)",
+                "{}: F_c at {compared} points ({unresolved} beyond their grid, {} beyond the model's range)",
                 self.spec.file, self.beyond_model
             ),
         };
