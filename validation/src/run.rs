@@ -154,6 +154,10 @@ pub struct PullOffReport {
     /// Error estimate of F_c.
     #[serde(rename = "F_c_error")]
     pub f_c_error: f64,
+    /// Force maximum or jump-out fold.
+    pub kind: tabor_models::micro::PullOffKind,
+    /// Layout of the mesh (disc, or split at the contact line).
+    pub geometry: tabor_models::micro::Geometry,
     /// The authors' displacement at pull-off, H = Δ − 1 − W_c.
     #[serde(rename = "H_c")]
     pub h_c: f64,
@@ -165,6 +169,7 @@ pub struct PullOffReport {
     /// Steps of the retraction branch.
     pub branch_steps: usize,
     /// Pull-off force in N (SI input only).
+    #[serde(rename = "pull_off_force_N")]
     pub pull_off_force_n: Option<f64>,
     /// Displacement at pull-off in m (SI input only).
     pub pull_off_displacement_m: Option<f64>,
@@ -199,6 +204,8 @@ pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), JobError> {
         regime: Regime::of(d.lambda()).label(),
         f_c: result.f_c,
         f_c_error: result.f_c_error,
+        kind: result.kind,
+        geometry: result.geometry,
         h_c: result.h_c,
         delta_c: result.delta_c,
         mesh_points: result.mesh_points,

@@ -36,6 +36,27 @@ fn pulloff_json_has_the_documented_fields() {
 }
 
 #[test]
+fn si_pulloff_json_has_the_force_in_newtons() {
+    // The built-in graphene case (Fig 5 middle): λ_E = 10, F_c ≈ 1.047.
+    let (code, out, err) = tabor(&[
+        "pulloff", "--et", "340", "--gamma", "0.2125", "--rs", "4e-7", "--rf", "2e-6", "--z0",
+        "1e-9", "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    let fc = v["F_c"].as_f64().unwrap();
+    let force = v["pull_off_force_N"].as_f64().unwrap();
+    let expected = fc * std::f64::consts::PI * 0.2125 * 4e-7;
+    assert!(
+        (force / expected - 1.0).abs() < 1e-12,
+        "{force} vs {expected}"
+    );
+    assert!((fc - 1.047).abs() < 1e-3, "{fc}");
+    assert_eq!(v["geometry"], "split");
+    assert_eq!(v["kind"], "force_maximum");
+}
+
+#[test]
 fn bad_inputs_exit_2_with_a_named_parameter() {
     let cases: &[(&[&str], &str)] = &[
         (

@@ -75,7 +75,18 @@ pub(crate) fn tangent<S: NonlinearSystem>(
     let mut jac = bordered.new_jacobian();
     bordered.jacobian(u, &mut jac);
     solver.factor(&jac, |col| system.column_location(col))?;
-    let n = u.len();
+    factored_tangent(solver, u.len(), weights)
+}
+
+/// The unit tangent from the bordered matrix `solver` already holds, e.g.
+/// the last one of a converged corrector (at the last iterate but one, so
+/// off by the last Newton correction, ~ the tolerance): saves one Jacobian
+/// and one factorization per step.
+pub(crate) fn factored_tangent(
+    solver: &mut LinearSolver,
+    n: usize,
+    weights: &[f64],
+) -> Result<Vec<f64>, LinearSolveError> {
     let mut tau = vec![0.0; n];
     tau[n - 1] = 1.0;
     solver.solve(&mut tau)?;

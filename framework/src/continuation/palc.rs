@@ -4,7 +4,7 @@
 
 use num_dual::Dual64;
 
-use super::arclength::{dot, tangent, Arclength};
+use super::arclength::{dot, factored_tangent, tangent, Arclength};
 use super::branch::{
     Branch, BranchPoint, ContinuationError, Location, SpecialKind, SpecialPoint, StopReason,
 };
@@ -400,7 +400,11 @@ impl Palc {
                     continue;
                 }
             };
-            let tau_new = match tangent(&system, &u_new, &direction, &run.weights, &mut solver) {
+            // The corrector's last factorization is the bordered matrix at
+            // (nearly) u_new; a fresh one only if that solve fails.
+            let tau_new = match factored_tangent(&mut solver, n, &run.weights)
+                .or_else(|_| tangent(&system, &u_new, &direction, &run.weights, &mut solver))
+            {
                 Ok(t) => t,
                 Err(e) => return Err((format!("no tangent: {e}"), ds)),
             };

@@ -281,10 +281,11 @@ impl MacroProblem {
             },
             extrema: vec!["force".into()],
             max_steps: 2000,
-            // Steps measured in A: the Airy states scale with the pretension
-            // (Φ̄ ~ 𝒯 R̄, up to 10³ in Fig 6c) and would otherwise swamp the
-            // arclength, leaving A to creep.
-            theta: 1e-3,
+            // Steps measured in A (A is monotone along this branch): the Airy
+            // states scale with the pretension (Φ̄ ~ 𝒯 R̄, up to 2.5e5 in
+            // Fig 6c) and would otherwise swamp the arclength, leaving A to
+            // creep.
+            theta: 1e-9,
             newton: self.newton.clone(),
             ..Default::default()
         };

@@ -54,6 +54,7 @@ pub mod param {
 
 /// How the membrane's radius is laid out on the computational interval.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Geometry {
     /// `0 ≤ R ≤ 𝓡_f` directly, states `(W, W', N, N')`.
     Disc,

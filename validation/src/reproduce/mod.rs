@@ -165,20 +165,27 @@ pub fn force_curves(
         .num_threads(jobs.max(1))
         .build()
         .map_err(|e| JobError::Input(format!("jobs = {jobs}: {e}")))?;
-    let done: Vec<curves::MicroCurve> = pool.install(|| {
+    // A failed curve becomes a failing row; the others still run.
+    let done: Vec<Result<curves::MicroCurve, JobError>> = pool.install(|| {
         runs.par_iter()
             .map(|(_, file, le, lt)| {
-                let c = micro_curve(file, &fh_input(*le, *lt))?;
-                c.write_csv(dir)?;
+                let c = micro_curve(file, &fh_input(*le, *lt));
                 progress.tick();
+                let c = c?;
+                c.write_csv(dir)?;
                 Ok(c)
             })
-            .collect::<Result<_, JobError>>()
-    })?;
+            .collect()
+    });
     let mut rows: Vec<Row> = done
         .iter()
-        .map(|c| c.row(&format!("{figure}b/c")))
+        .zip(&runs)
+        .map(|(c, r)| match c {
+            Ok(c) => c.row(&format!("{figure}b/c")),
+            Err(e) => failed_row(&format!("{figure}{}", r.0), &r.1, e),
+        })
         .collect();
+    let done: Vec<Option<curves::MicroCurve>> = done.into_iter().map(Result::ok).collect();
     // Panel b: F against H with the rigid curve.
     let (rigid_row, rigid) = rigid_curve(
         &format!("{figure}b"),
@@ -190,7 +197,8 @@ pub fn force_curves(
         .zip(&runs)
         .filter(|(_, r)| r.0 == "b")
         .enumerate()
-        .flat_map(|(k, (c, _))| c.series(k, 1.0))
+        .filter_map(|(k, (c, _))| Some(c.as_ref()?.series(k, 1.0)))
+        .flatten()
         .collect();
     b.push(rigid);
     panel(
@@ -209,8 +217,9 @@ pub fn force_curves(
         .enumerate()
     {
         let d = fh_input(r.2, r.3);
-        let lambda = d.lambda();
-        c_series.extend(c.series(k, 1.0 / lambda));
+        if let Some(c) = c {
+            c_series.extend(c.series(k, 1.0 / d.lambda()));
+        }
         let input = MacroInput {
             gamma: r.2 * r.2 / rs.powi(4),
             t_pre: if r.3.is_finite() {
@@ -227,9 +236,13 @@ pub fn force_curves(
         } else {
             format!("fig6c_macro_FD_lambdaE_1000_lambdaT_{}.csv", r.3)
         };
-        let (row, series) = macro_curve(&format!("{figure}c"), &file, input, k)?;
-        rows.push(row);
-        c_series.extend(series);
+        match macro_curve(&format!("{figure}c"), &file, input, k) {
+            Ok((row, series)) => {
+                rows.push(row);
+                c_series.extend(series);
+            }
+            Err(e) => rows.push(failed_row(&format!("{figure}c"), &file, &e)),
+        }
     }
     panel(
         dir,
@@ -239,6 +252,19 @@ pub fn force_curves(
         &c_series,
     )?;
     Ok(rows)
+}
+
+/// The row of a curve that could not be computed.
+fn failed_row(figure: &str, file: &str, e: &JobError) -> Row {
+    Row {
+        figure: figure.into(),
+        item: format!("{file} (FAILED: {e})"),
+        ours: f64::NAN,
+        theirs: f64::NAN,
+        deviation: f64::NAN,
+        tolerance: "-".into(),
+        pass: false,
+    }
 }
 
 /// λ_E and λ_T at 𝓡_f = 100 without pressure (the F–H runs).

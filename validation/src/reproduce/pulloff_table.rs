@@ -48,7 +48,7 @@ use crate::run::JobError;
 /// Fig 8a tolerance: 0.2 % plus the sampling loss of their H step of 0.02
 /// at the sharpest (Bradley) peak, |F''| ΔH²/8 = 32 · 0.02²/8 = 1.6e-3 of
 /// F ≈ 2, i.e. 8e-4 relative (F'' = −2 t′(1) = −32 for the rigid membrane).
-const FIG8_TOL: f64 = 2.8e-3;
+pub const FIG8_TOL: f64 = 2.8e-3;
 
 /// Poisson ratio of every authors' run (graphene).
 const NU: f64 = 0.165;
