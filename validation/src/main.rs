@@ -55,11 +55,17 @@ enum Command {
         /// Parallel jobs (contiguous pieces of the range); default: all cores.
         #[arg(long)]
         jobs: Option<usize>,
+        /// Print the summary as one JSON object.
+        #[arg(long)]
+        json: bool,
     },
     /// Run the job described by a TOML file (quantities with units; optional sweep).
     Run {
         /// The configuration file (see `tabor example-config`).
         file: PathBuf,
+        /// Print the result as one JSON object.
+        #[arg(long)]
+        json: bool,
     },
     /// Print a commented configuration template.
     ExampleConfig,
@@ -74,6 +80,9 @@ enum Command {
         /// Parallel jobs (independent sweeps); default: all cores.
         #[arg(long)]
         jobs: Option<usize>,
+        /// Print the summary as one JSON object.
+        #[arg(long)]
+        json: bool,
     },
     /// The macroscopic (JKR-type) model: F-Delta and F-A branch and pull-off.
     #[command(name = "macro", allow_negative_numbers = true)]
@@ -114,6 +123,9 @@ enum Command {
         /// CSV output (columns H,F,stable).
         #[arg(long)]
         out: PathBuf,
+        /// Print the summary as one JSON object.
+        #[arg(long)]
+        json: bool,
     },
 }
 
@@ -250,17 +262,24 @@ fn default_run() -> Result<(), JobError> {
     Ok(())
 }
 
+/// The pull-off report of `input` as one JSON object.
+fn print_json(input: &Input) -> Result<(), JobError> {
+    let (report, _) = run::pull_off(input)?;
+    let text = serde_json::to_string(&report).map_err(|e| JobError::Output(e.to_string()))?;
+    println!("{text}");
+    Ok(())
+}
+
 fn execute(cli: Cli) -> Result<(), JobError> {
     match cli.command {
         None => default_run(),
         Some(Command::Pulloff { params, json }) => {
-            let (report, _) = run::pull_off(&params.input()?)?;
+            let input = params.input()?;
             if json {
-                println!(
-                    "{}",
-                    serde_json::to_string(&report).map_err(|e| JobError::Output(e.to_string()))?
-                );
-            } else {
+                return print_json(&input);
+            }
+            let (report, _) = run::pull_off(&input)?;
+            {
                 println!(
                     "F_c = {:.9} +- {:.1e} (lambda = {:.6}, {}), H_c = {:.4}",
                     report.f_c, report.f_c_error, report.lambda, report.regime, report.h_c
@@ -276,6 +295,7 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             params,
             out,
             jobs,
+            json,
         }) => {
             let mut base = params.clone();
             if base.lambda_e.is_none() {
@@ -288,16 +308,20 @@ fn execute(cli: Cli) -> Result<(), JobError> {
                 (from, to, points),
                 &out,
                 run::jobs(jobs)?,
+                json,
             )
         }
-        Some(Command::Reproduce { figure, out, jobs }) => {
-            run::reproduce_job(figure, &out, run::jobs(jobs)?)
-        }
+        Some(Command::Reproduce {
+            figure,
+            out,
+            jobs,
+            json,
+        }) => run::reproduce_job(figure, &out, run::jobs(jobs)?, json),
         Some(Command::ExampleConfig) => {
             print!("{}", tabor_validation::config::EXAMPLE);
             Ok(())
         }
-        Some(Command::Run { file }) => {
+        Some(Command::Run { file, json }) => {
             let config = tabor_validation::config::Config::read(&file)?;
             let input = config.input()?;
             match &config.sweep {
@@ -307,7 +331,9 @@ fn execute(cli: Cli) -> Result<(), JobError> {
                     (sweep.from, sweep.to, sweep.points),
                     std::path::Path::new(&sweep.out),
                     run::jobs(sweep.jobs)?,
+                    json,
                 ),
+                None if json => print_json(&input),
                 None => print_pull_off(&input),
             }
         }
@@ -330,7 +356,12 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             };
             run::macro_job(input, a_max, json, out.as_deref())
         }
-        Some(Command::Curve { params, h_max, out }) => {
+        Some(Command::Curve {
+            params,
+            h_max,
+            out,
+            json,
+        }) => {
             if let Some(h) = h_max.filter(|h| !(h.is_finite() && *h > -0.2)) {
                 return Err(JobError::Input(format!(
                     "h_max = {h} is outside (-0.2, inf) (the branch starts at H = -0.2)"
@@ -338,7 +369,14 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             }
             let points = run::curve(&params.input()?, h_max)?;
             run::write_curve_csv(&out, &points)?;
-            println!("wrote {} ({} points)", out.display(), points.len());
+            if json {
+                println!(
+                    "{}",
+                    serde_json::json!({"out": out.display().to_string(), "points": points.len()})
+                );
+            } else {
+                println!("wrote {} ({} points)", out.display(), points.len());
+            }
             Ok(())
         }
     }

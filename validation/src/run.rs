@@ -438,6 +438,7 @@ pub fn sweep_job(
     (from, to, points): (f64, f64, usize),
     out: &Path,
     jobs: usize,
+    json: bool,
 ) -> Result<(), JobError> {
     let inputs = sweep_inputs(base, parameter, from, to, points)?;
     let fail = |e: std::io::Error| JobError::Output(format!("{}: {e}", out.display()));
@@ -532,12 +533,21 @@ pub fn sweep_job(
     if let Some(e) = failure {
         return Err(e);
     }
-    println!(
-        "wrote {} ({} of {} points)",
-        out.display(),
-        written,
-        inputs.len()
-    );
+    if json {
+        let summary = serde_json::json!({
+            "out": out.display().to_string(),
+            "points": written,
+            "requested": inputs.len(),
+        });
+        println!("{summary}");
+    } else {
+        println!(
+            "wrote {} ({} of {} points)",
+            out.display(),
+            written,
+            inputs.len()
+        );
+    }
     Ok(())
 }
 
@@ -581,7 +591,7 @@ impl Figure {
 /// # Errors
 /// [`JobError`] for unreadable data, a failed solve, unwritable output, or a
 /// failing comparison.
-pub fn reproduce_job(figure: Figure, dir: &Path, jobs: usize) -> Result<(), JobError> {
+pub fn reproduce_job(figure: Figure, dir: &Path, jobs: usize, json: bool) -> Result<(), JobError> {
     use crate::reproduce::{fig3, force_curves, pulloff_tables, table_panels, Progress};
     let started = std::time::Instant::now();
     std::fs::create_dir_all(dir)
@@ -639,11 +649,21 @@ pub fn reproduce_job(figure: Figure, dir: &Path, jobs: usize) -> Result<(), JobE
     let seconds = started.elapsed().as_secs_f64();
     crate::reproduce::write_report(dir, &rows, seconds)?;
     let failed = rows.iter().filter(|r| !r.pass).count();
-    println!(
-        "wrote {} ({} rows, {failed} failing, {seconds:.1} s)",
-        dir.join("report.md").display(),
-        rows.len()
-    );
+    let report = dir.join("report.md").display().to_string();
+    if json {
+        let summary = serde_json::json!({
+            "report": report,
+            "rows": rows,
+            "failing": failed,
+            "seconds": seconds,
+        });
+        println!("{summary}");
+    } else {
+        println!(
+            "wrote {report} ({} rows, {failed} failing, {seconds:.1} s)",
+            rows.len()
+        );
+    }
     if failed > 0 {
         return Err(JobError::Solver(format!(
             "{failed} comparisons outside their tolerance, see report.md"

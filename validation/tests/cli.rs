@@ -395,3 +395,59 @@ fn every_config_key_rejects_bad_values() {
         assert_rejected(&["run", &path.display().to_string()], message);
     }
 }
+
+/// `--json` on every command that computes: one JSON object on stdout.
+#[test]
+fn every_command_prints_json() {
+    let dir = std::env::temp_dir().join(format!("tabor-json-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = |name: &str| dir.join(name).display().to_string();
+    let (sweep_out, curve_out, reproduce_out) = (csv("s.csv"), csv("c.csv"), csv("r"));
+    let config = dir.join("c.toml");
+    std::fs::write(&config, "lambda_e = 0.1\nrf_bar = 20\n").unwrap();
+    let config = config.display().to_string();
+    let runs: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["pulloff", "--lambda-e", "0.1", "--rf-bar", "20", "--json"],
+            "F_c",
+        ),
+        (
+            vec![
+                "sweep", "lambda-e", "--from", "0.1", "--to", "0.2", "--points", "2", "--rf-bar",
+                "20", "--out", &sweep_out, "--json",
+            ],
+            "points",
+        ),
+        (
+            vec![
+                "curve",
+                "--lambda-e",
+                "0.1",
+                "--rf-bar",
+                "20",
+                "--out",
+                &curve_out,
+                "--json",
+            ],
+            "points",
+        ),
+        (
+            vec![
+                "macro", "--gamma", "0.05", "--t-pre", "0.01", "--alpha", "0.1", "--json",
+            ],
+            "F_c",
+        ),
+        (vec!["run", &config, "--json"], "F_c"),
+        (
+            vec!["reproduce", "fig5", "--out", &reproduce_out, "--json"],
+            "failing",
+        ),
+    ];
+    for (args, key) in &runs {
+        let (code, out, err) = tabor(args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        let v: serde_json::Value = serde_json::from_str(out.trim())
+            .unwrap_or_else(|e| panic!("{args:?}: not one JSON object ({e}): {out}"));
+        assert!(!v[key].is_null(), "{args:?}: no `{key}` in {out}");
+    }
+}
