@@ -451,3 +451,28 @@ fn every_command_prints_json() {
         assert!(!v[key].is_null(), "{args:?}: no `{key}` in {out}");
     }
 }
+
+/// An unwritable output is not bad input: exit 1, the path named.
+#[test]
+fn unwritable_outputs_exit_1_naming_the_path() {
+    let bad = "/nonexistent-dir/tabor/x.csv";
+    for args in [
+        vec![
+            "sweep", "lambda-e", "--from", "0.1", "--to", "0.2", "--points", "2", "--rf-bar", "20",
+            "--out", bad,
+        ],
+        vec!["curve", "--lambda-e", "0.1", "--rf-bar", "20", "--out", bad],
+        vec![
+            "macro", "--gamma", "0.05", "--t-pre", "0.01", "--alpha", "0.1", "--out", bad,
+        ],
+        vec!["reproduce", "fig5", "--out", "/proc/tabor-cannot-create"],
+    ] {
+        let (code, _, err) = tabor(&args);
+        assert_eq!(code, 1, "{args:?}: {err}");
+        assert!(
+            err.contains("nonexistent-dir") || err.contains("/proc/tabor-cannot-create"),
+            "{args:?}: {err}"
+        );
+        assert!(!err.contains("panicked"));
+    }
+}
