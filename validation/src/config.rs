@@ -137,6 +137,12 @@ impl Config {
     /// [`JobError::Input`] for a missing field, a bad unit or a value out of range.
     pub fn input(&self) -> Result<Input, JobError> {
         let nu = self.nu.unwrap_or(0.165);
+        let si = [&self.et, &self.gamma, &self.rs, &self.rf, &self.z0];
+        if self.lambda_e.is_some() && si.iter().any(|v| v.is_some()) {
+            return Err(JobError::Input(
+                "give either the dimensionless input (lambda_e, rf_bar) or the SI input (et, gamma, rs, rf, z0), not both".into(),
+            ));
+        }
         if let Some(lambda_e) = self.lambda_e {
             return Input::from_lambdas(
                 lambda_e,

@@ -361,6 +361,7 @@ fn every_config_key_rejects_bad_values() {
         ),
         (dimensionless.replace("100", "0"), "rf_bar = 0"),
         (format!("{dimensionless}lambda_t = 0\n"), "lambda_t = 0"),
+        (format!("{dimensionless}{si}"), "not both"),
         (format!("{dimensionless}lambda_p = -1\n"), "lambda_p = -1"),
         (
             format!(
