@@ -137,13 +137,8 @@ impl Config {
     /// [`JobError::Input`] for a missing field, a bad unit or a value out of range.
     pub fn input(&self) -> Result<Input, JobError> {
         let nu = self.nu.unwrap_or(0.165);
-        let si = [&self.et, &self.gamma, &self.rs, &self.rf, &self.z0];
-        if self.lambda_e.is_some() && si.iter().any(|v| v.is_some()) {
-            return Err(JobError::Input(
-                "give either the dimensionless input (lambda_e, rf_bar) or the SI input (et, gamma, rs, rf, z0), not both".into(),
-            ));
-        }
         if let Some(lambda_e) = self.lambda_e {
+            let si = [&self.et, &self.gamma, &self.rs, &self.rf, &self.z0];
             return Input::from_lambdas(
                 lambda_e,
                 self.lambda_t,
@@ -151,6 +146,7 @@ impl Config {
                 self.rf_bar,
                 nu,
                 ("rf_bar", "lambda_e"),
+                si.iter().any(|v| v.is_some()),
             );
         }
         let need =

@@ -172,13 +172,8 @@ struct Params {
 
 impl Params {
     fn input(&self) -> Result<Input, JobError> {
-        let si = [self.et, self.gamma, self.rs, self.rf, self.z0];
-        if self.lambda_e.is_some() && si.iter().any(Option::is_some) {
-            return Err(JobError::Input(
-                "give either the dimensionless input (--lambda-e, --rf-bar) or the SI input (--et, --gamma, --rs, --rf, --z0), not both".into(),
-            ));
-        }
         if let Some(lambda_e) = self.lambda_e {
+            let si = [self.et, self.gamma, self.rs, self.rf, self.z0];
             return Input::from_lambdas(
                 lambda_e,
                 self.lambda_t,
@@ -186,6 +181,7 @@ impl Params {
                 self.rf_bar,
                 self.nu,
                 ("--rf-bar", "--lambda-e"),
+                si.iter().any(Option::is_some),
             );
         }
         let need = |v: Option<f64>, name: &str| {

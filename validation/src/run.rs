@@ -110,7 +110,14 @@ impl Input {
         rf_bar: Option<f64>,
         nu: f64,
         names: (&str, &str),
+        si_given: bool,
     ) -> Result<Self, JobError> {
+        if si_given {
+            return Err(JobError::Input(format!(
+                "give either the dimensionless input ({}, {}) or the SI input, not both",
+                names.1, names.0
+            )));
+        }
         let rf_bar = rf_bar
             .ok_or_else(|| JobError::Input(format!("{} is required with {}", names.0, names.1)))?;
         Self::from_dimensionless(Dimensionless {

@@ -159,21 +159,25 @@ pub fn specs(figure: &'static str) -> Result<Vec<Spec>, JobError> {
                     let tol = if rf >= 500.0 { 3e-3 } else { 5e-4 };
                     ("lambda_E", le, inputs, tol, valid)
                 }
-                "6a" => {
+                // One sub-parameter varied, λ_E from the file name.
+                "6a" | "7" => {
                     let le = name_value(&file, "lambdaE")?;
-                    let lt = column(&table, &file, "lambda_T")?;
-                    let inputs = lt.iter().map(|&t| input(le, t, inf, rf)).collect();
+                    let name = if figure == "6a" {
+                        "lambda_T"
+                    } else {
+                        "lambda_p"
+                    };
+                    let x = column(&table, &file, name)?;
+                    let inputs = x
+                        .iter()
+                        .map(|&v| match figure {
+                            "6a" => input(le, v, inf, rf),
+                            _ => input(le, inf, v, rf),
+                        })
+                        .collect();
                     let tol = if rf >= 500.0 { 1e-2 } else { 2e-3 };
-                    let n = lt.len();
-                    ("lambda_T", lt, inputs, tol, vec![1.0; n])
-                }
-                "7" => {
-                    let le = name_value(&file, "lambdaE")?;
-                    let lp = column(&table, &file, "lambda_p")?;
-                    let inputs = lp.iter().map(|&p| input(le, inf, p, rf)).collect();
-                    let tol = if rf >= 500.0 { 1e-2 } else { 2e-3 };
-                    let n = lp.len();
-                    ("lambda_p", lp, inputs, tol, vec![1.0; n])
+                    let n = x.len();
+                    (name, x, inputs, tol, vec![1.0; n])
                 }
                 _ => {
                     let le = column(&table, &file, "lambda_E")?;
