@@ -29,6 +29,11 @@ fn fig8b_lambda_and_force_of_the_experiments() {
     for (_, l, f, lt, ft) in &m {
         assert!((l / lt - 1.0).abs() < 1e-9 && (f / ft - 1.0).abs() < 1e-9);
     }
+    // The report rows of the two closed forms (no Fig 8a curves: no envelope).
+    let dir = std::env::temp_dir().join(format!("tabor-fig8b-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let rows = fig8b::reproduce(&dir, &[]).unwrap();
+    assert!(rows[0].pass && rows[1].pass, "{:?}", &rows[..2]);
 }
 
 #[test]

@@ -102,8 +102,6 @@ fn inside(curves: &[Vec<(f64, f64)>], points: &[(f64, f64)]) -> f64 {
 pub fn reproduce(dir: &Path, fig8a: &[Reproduced]) -> Result<Vec<Row>, JobError> {
     let m = measurements()?;
     let rel = |a: f64, b: f64| (a / b - 1.0).abs();
-    let dl = m.iter().map(|x| rel(x.1, x.3)).fold(0.0, f64::max);
-    let df = m.iter().map(|x| rel(x.2, x.4)).fold(0.0, f64::max);
     let sorted = |mut c: Vec<(f64, f64)>| {
         c.sort_by(|a, b| a.0.total_cmp(&b.0));
         c
@@ -144,26 +142,33 @@ pub fn reproduce(dir: &Path, fig8a: &[Reproduced]) -> Result<Vec<Row>, JobError>
         tolerance: tol.into(),
         pass,
     };
+    // Our closed form against their column: largest of each, worst deviation.
+    let closed_form =
+        |item: &str, ours: fn(&Measurement) -> f64, theirs: fn(&Measurement) -> f64| {
+            let d = m
+                .iter()
+                .map(|x| rel(ours(x), theirs(x)))
+                .fold(0.0, f64::max);
+            let largest = |f: fn(&Measurement) -> f64| m.iter().map(f).fold(0.0, f64::max);
+            row(
+                item,
+                largest(ours),
+                largest(theirs),
+                d,
+                "1e-9 relative",
+                d <= 1e-9,
+            )
+        };
     let rows = vec![
-        row(
+        closed_form(
             &format!(
                 "lambda of {} measurements (Et = 340 N/m per layer, z0 = 1 nm)",
                 m.len()
             ),
-            m.iter().map(|x| x.1).fold(0.0, f64::max),
-            m.iter().map(|x| x.3).fold(0.0, f64::max),
-            dl,
-            "1e-9 relative",
-            dl <= 1e-9,
+            |x| x.1,
+            |x| x.3,
         ),
-        row(
-            "F_c = -F_out/(pi gamma R_s)",
-            m.iter().map(|x| x.2).fold(0.0, f64::max),
-            m.iter().map(|x| x.4).fold(0.0, f64::max),
-            df,
-            "1e-9 relative",
-            df <= 1e-9,
-        ),
+        closed_form("F_c = -F_out/(pi gamma R_s)", |x| x.2, |x| x.4),
         row(
             "share of measurements inside the Fig 8a envelope",
             share_ours,
