@@ -47,7 +47,7 @@ fn newton_pieces(c: &mut Criterion) {
             b.iter(|| system.jacobian(black_box(&u), &mut jac))
         });
         system.jacobian(&u, &mut jac);
-        let mut banded = LinearSolver::new(LinearAlgebra::Auto);
+        let mut banded = LinearSolver::new(LinearAlgebra::Banded);
         let mut sparse = LinearSolver::new(LinearAlgebra::Sparse);
         c.bench_with_input(BenchmarkId::new("factor_banded", n), &n, |b, _| {
             b.iter(|| banded.factor(&jac, |_| unreachable_location()).unwrap())
@@ -59,7 +59,7 @@ fn newton_pieces(c: &mut Criterion) {
             max_iterations: 1,
             ..Default::default()
         };
-        let mut solver = LinearSolver::new(LinearAlgebra::Auto);
+        let mut solver = LinearSolver::new(LinearAlgebra::Banded);
         c.bench_with_input(BenchmarkId::new("newton_step", n), &n, |b, _| {
             b.iter(|| {
                 let _ = newton::solve(&system, u.clone(), &options, &mut solver);

@@ -37,8 +37,10 @@ impl<M: Model> Augmented<M> {
     fn inner_outputs<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D]) -> Vec<D> {
         let m = self.inner.states();
         let mut o = vec![D::from(0.0); self.inner.outputs().len()];
-        let integrals: Vec<D> = (m..self.states()).map(|j| yb[j] - ya[j]).collect();
-        self.inner.output(&ya[..m], &yb[..m], p, &integrals, &mut o);
+        // `Q(a) = 0` is a boundary row, so `I = Q(b)`; not `Q(b) − Q(a)`, which
+        // would couple both ends and force the general sparse solver.
+        self.inner
+            .output(&ya[..m], &yb[..m], p, &yb[m..self.states()], &mut o);
         o
     }
 }
@@ -46,6 +48,11 @@ impl<M: Model> Augmented<M> {
 impl<M: Model> Model for Augmented<M> {
     fn states(&self) -> usize {
         self.inner.states() + self.inner.integrals()
+    }
+
+    fn read_states(&self) -> usize {
+        // The integral states come after the inner ones and feed nothing.
+        self.inner.read_states()
     }
 
     fn domain(&self) -> (f64, f64) {

@@ -7,8 +7,8 @@
 //! the `k` active parameters there; the scheme's own formula then gives the
 //! local block by the chain rule (`Scheme::interval_jacobian`). The
 //! boundary rows are seeded directly on `y(a)`, `y(b)` and the parameters.
-//! Widths are rounded up to a few size classes (4, 8, 16, 32) to bound
-//! monomorphisation; wider ones are done in several passes. The derivative
+//! Widths are rounded up to a few size classes (2, 4, 6, 8, 10, 12, 16, 24,
+//! 32) to bound monomorphisation; wider ones are done in several passes. The derivative
 //! with respect to a continued parameter is just one more seeded direction.
 
 use num_dual::DualSVec64;
@@ -156,19 +156,29 @@ pub(crate) struct Assembly<'a, M> {
 impl<M: Model> Assembly<'_, M> {
     /// Fill `jac` (already shaped) at the unknowns `u`.
     pub fn jacobian(&self, u: &[f64], jac: &mut Jacobian) {
-        let w = (jac.states + jac.params).max(jac.local_width().div_ceil(2));
-        match w {
-            0..=4 => self.assemble::<4>(u, jac),
-            5..=8 => self.assemble::<8>(u, jac),
-            9..=16 => self.assemble::<16>(u, jac),
+        match self.model.read_states() + jac.params {
+            0..=2 => self.assemble::<2>(u, jac),
+            3..=4 => self.assemble::<4>(u, jac),
+            5..=6 => self.assemble::<6>(u, jac),
+            7..=8 => self.assemble::<8>(u, jac),
+            9..=10 => self.assemble::<10>(u, jac),
+            11..=12 => self.assemble::<12>(u, jac),
+            13..=16 => self.assemble::<16>(u, jac),
+            17..=24 => self.assemble::<24>(u, jac),
             _ => self.assemble::<32>(u, jac),
         }
     }
 
     fn assemble<const N: usize>(&self, u: &[f64], jac: &mut Jacobian) {
         let m = self.model.states();
+        let read = self.model.read_states();
         let k = self.active.len();
         let (w, wd) = (2 * m + k, m + k);
+        // Seeded directions: the states `f` reads, then the active parameters;
+        // direction `t` is column `t` (a state) or `m + t − read` (a parameter)
+        // of the local derivative `[∂f/∂y | ∂f/∂p]`, whose other columns stay zero.
+        let directions = read + k;
+        let column = |t: usize| if t < read { t } else { m + t - read };
         let n = self.mesh.intervals();
         let x = self.mesh.nodes();
         let zero = DualSVec64::<N>::from(0.0);
@@ -176,19 +186,28 @@ impl<M: Model> Assembly<'_, M> {
         let mut y = vec![zero; m];
         let mut f = vec![zero; m];
         let pbase = (n + 1) * m;
-        // f and [∂f/∂y | ∂f/∂p] at (x, state), directions `lo..lo+N` of the m + k local unknowns.
+        // f and [∂f/∂y | ∂f/∂p] at (x, state), directions `lo..lo+N`.
         let mut derivatives = |xv: f64, state: &[f64], value: &mut [f64], d: &mut [f64]| {
-            for lo in (0..wd).step_by(N) {
+            for lo in (0..directions).step_by(N) {
                 for j in 0..m {
-                    y[j] = seed::<N>(state[j], j, lo);
+                    y[j] = if j < read {
+                        seed::<N>(state[j], j, lo)
+                    } else {
+                        state[j].into()
+                    };
                 }
                 for (s, &idx) in self.active.iter().enumerate() {
-                    p[idx] = seed::<N>(u[pbase + s], m + s, lo);
+                    p[idx] = seed::<N>(u[pbase + s], read + s, lo);
                 }
                 self.model.rhs(xv, &y, &p, &mut f);
                 for r in 0..m {
                     value[r] = f[r].re;
-                    extract(&f[r], lo, wd, &mut d[r * wd..(r + 1) * wd]);
+                    let row = &mut d[r * wd..(r + 1) * wd];
+                    let hi = (lo + N).min(directions);
+                    match &f[r].eps.0 {
+                        Some(v) => (lo..hi).for_each(|t| row[column(t)] = v[t - lo]),
+                        None => (lo..hi).for_each(|t| row[column(t)] = 0.0),
+                    }
                 }
             }
         };
@@ -206,7 +225,7 @@ impl<M: Model> Assembly<'_, M> {
         let mut ym = vec![0.0; m];
         let mut fm = vec![0.0; m];
         let mut dm = vec![0.0; m * wd];
-        let mut dymat = Vec::with_capacity(m * w);
+        let mut scratch = vec![0.0; m * w];
         for i in 0..n {
             let h = x[i + 1] - x[i];
             let (fa, fb) = (
@@ -231,7 +250,7 @@ impl<M: Model> Assembly<'_, M> {
                 &dm,
                 m,
                 k,
-                &mut dymat,
+                &mut scratch,
                 &mut jac.blocks[i * m * w..(i + 1) * m * w],
             );
         }

@@ -74,6 +74,15 @@ pub trait Model {
     /// the regular limit (see the module docs).
     fn rhs<D: Scalar>(&self, x: f64, y: &[D], p: &[D], dy: &mut [D]);
 
+    /// How many leading states `rhs` (and `integrand`) read. The states after
+    /// them — accumulators such as running integrals — feed nothing, so
+    /// their columns of `∂f/∂y` are zero and the framework seeds no dual
+    /// direction for them (a structural fact, checked against finite
+    /// differences by `testing::check_jacobian`). Default: all states.
+    fn read_states(&self) -> usize {
+        self.states()
+    }
+
     /// The boundary residuals `r = g(y(a), y(b), p)`, `boundary_conditions()` of them.
     fn boundary<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], r: &mut [D]);
 

@@ -56,7 +56,7 @@ impl Default for NewtonOptions {
             absolute_tolerance: 1e-12,
             residual_tolerance: 1e-9,
             min_damping: 1e-5,
-            linear_algebra: LinearAlgebra::Auto,
+            linear_algebra: LinearAlgebra::Banded,
         }
     }
 }

@@ -63,6 +63,11 @@ impl<M: Model> Model for FoldModel<M> {
         2 * self.inner.states() + 1
     }
 
+    fn read_states(&self) -> usize {
+        // (y, φ, ψ): ψ is an accumulator; ψ' = φ·φ reads all of φ.
+        2 * self.inner.states()
+    }
+
     fn domain(&self) -> (f64, f64) {
         self.inner.domain()
     }

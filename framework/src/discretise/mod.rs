@@ -71,7 +71,20 @@ impl Scheme {
     /// ends and midpoint — the chain rule through the scheme's own formula
     /// (as scipy's `construct_global_jac`); the model derivatives themselves
     /// come from dual numbers. `da = [∂f/∂y | ∂f/∂p]` at `a` (`m × (m + k)`
-    /// row-major), likewise `db`, `dm` at the midpoint; `dymat` is scratch.
+    /// row-major), likewise `db`, `dm` at the midpoint; `scratch` holds
+    /// `m (2m + k)` values.
+    ///
+    /// With `F = ∂f/∂y`, `P = ∂f/∂p`, `c = h/8` and the weights `w_a, w_m`
+    /// of the ends and the midpoint (`0, 1` for the box scheme):
+    ///
+    /// ```text
+    /// ∂r/∂y_a = −I/h − w_a F_a − w_m F_m (I/2 + c F_a)
+    /// ∂r/∂y_b =  I/h − w_a F_b − w_m F_m (I/2 − c F_b)
+    /// ∂r/∂p   = −w_a (P_a + P_b) − w_m (P_m + c F_m (P_a − P_b))
+    /// ```
+    ///
+    /// The product `F_m [F_a, −F_b, P_a − P_b]` is done as `m²` contiguous
+    /// row updates of length `2m + k` (it vanishes for the box scheme).
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn interval_jacobian(
         self,
@@ -81,57 +94,53 @@ impl Scheme {
         dm: &[f64],
         m: usize,
         k: usize,
-        dymat: &mut Vec<f64>,
+        scratch: &mut [f64],
         block: &mut [f64],
     ) {
         let wd = m + k;
         let w = 2 * m + k;
-        let c = if self == Self::Collocation {
-            h / 8.0
-        } else {
-            0.0
+        let (wa, wm, c) = match self {
+            Self::FiniteDifference => (0.0, 1.0, 0.0),
+            Self::Collocation => (1.0 / 6.0, 4.0 / 6.0, h / 8.0),
         };
-        // The local block is assembled in `block` in three steps:
-        // 1. block ← ∂y_m/∂(y_a, y_b, p) = [I/2 + c Fa, I/2 − c Fb, c (Fpa − Fpb)] (m × w);
-        for j in 0..m {
-            let row = &mut block[j * w..(j + 1) * w];
-            for col in 0..m {
-                row[col] = c * da[j * wd + col];
-                row[m + col] = -c * db[j * wd + col];
+        let rows = da
+            .chunks_exact(wd)
+            .zip(db.chunks_exact(wd))
+            .zip(dm.chunks_exact(wd));
+        for (r, (out, ((fa, fb), fm))) in block.chunks_exact_mut(w).zip(rows).enumerate() {
+            let (left, rest) = out.split_at_mut(m);
+            let (right, params) = rest.split_at_mut(m);
+            for j in 0..m {
+                left[j] = -wa * fa[j] - 0.5 * wm * fm[j];
+                right[j] = -wa * fb[j] - 0.5 * wm * fm[j];
             }
             for l in 0..k {
-                row[2 * m + l] = c * (da[j * wd + m + l] - db[j * wd + m + l]);
+                params[l] = -wa * (fa[m + l] + fb[m + l]) - wm * fm[m + l];
             }
-            row[j] += 0.5;
-            row[m + j] += 0.5;
+            left[r] -= 1.0 / h;
+            right[r] += 1.0 / h;
         }
-        // 2. d f_m = Fm · (∂y_m/∂·) + [0, 0, Fpm], row by row into a small buffer;
-        // 3. r = (y_b − y_a)/h − weights·(f_a, f_m, f_b).
-        let (wa, wm) = match self {
-            Self::FiniteDifference => (0.0, 1.0),
-            Self::Collocation => (1.0 / 6.0, 4.0 / 6.0),
-        };
-        dymat.clear();
-        dymat.extend_from_slice(&block[..m * w]);
-        for r in 0..m {
-            let out = &mut block[r * w..(r + 1) * w];
-            for col in 0..w {
-                let mut dfm = 0.0;
-                for j in 0..m {
-                    dfm += dm[r * wd + j] * dymat[j * w + col];
-                }
-                out[col] = -wm * dfm;
-            }
+        if c == 0.0 {
+            return;
+        }
+        // scratch row j = [F_a, −F_b, P_a − P_b]_j
+        let product = &mut scratch[..m * w];
+        let rows = da.chunks_exact(wd).zip(db.chunks_exact(wd));
+        for (row, (fa, fb)) in product.chunks_exact_mut(w).zip(rows) {
+            let (left, rest) = row.split_at_mut(m);
+            let (right, params) = rest.split_at_mut(m);
+            left.copy_from_slice(&fa[..m]);
+            right.iter_mut().zip(&fb[..m]).for_each(|(o, v)| *o = -v);
             for l in 0..k {
-                out[2 * m + l] -=
-                    wm * dm[r * wd + m + l] + wa * (da[r * wd + m + l] + db[r * wd + m + l]);
+                params[l] = fa[m + l] - fb[m + l];
             }
-            for col in 0..m {
-                out[col] -= wa * da[r * wd + col];
-                out[m + col] -= wa * db[r * wd + col];
+        }
+        let scale = -wm * c;
+        for (out, fm) in block.chunks_exact_mut(w).zip(dm.chunks_exact(wd)) {
+            for (row, &coefficient) in product.chunks_exact(w).zip(&fm[..m]) {
+                let a = scale * coefficient;
+                out.iter_mut().zip(row).for_each(|(o, v)| *o += a * v);
             }
-            out[r] -= 1.0 / h;
-            out[m + r] += 1.0 / h;
         }
     }
 

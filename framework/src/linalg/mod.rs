@@ -1,11 +1,14 @@
 //! Linear algebra for Newton: factor once per iteration, solve several times,
 //! never invert.
 //!
-//! [`LinearSolver`] picks the structured banded path when the Jacobian allows
-//! it (no free parameters, no dense rows, separated boundary conditions) and
-//! faer's sparse LU otherwise, unless [`LinearAlgebra`] forces one of them.
+//! [`LinearSolver`] uses the structured banded path, into which every block
+//! Jacobian embeds exactly (free parameters, dense rows and boundary rows
+//! coupling both ends included, see `embedding`); faer's sparse LU is the
+//! general path, chosen by [`LinearAlgebra::Sparse`] (and benchmarked
+//! against the banded one).
 
 mod banded;
+mod embedding;
 mod sparse_lu;
 
 pub use banded::BandedLu;
@@ -17,9 +20,9 @@ use crate::jacobian::Jacobian;
 /// Which linear solver Newton uses.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum LinearAlgebra {
-    /// Banded LU when the structure allows it, sparse LU otherwise.
+    /// The banded LU with partial pivoting (the fast path).
     #[default]
-    Auto,
+    Banded,
     /// Always faer's sparse LU.
     Sparse,
 }
@@ -43,11 +46,6 @@ impl LinearSolver {
         }
     }
 
-    /// Whether the last factorisation used the banded path.
-    pub fn used_banded(&self) -> bool {
-        self.using_banded
-    }
-
     /// Factorise `jac`. `locate` turns a column index into a location for
     /// the error message.
     ///
@@ -58,9 +56,9 @@ impl LinearSolver {
         jac: &Jacobian,
         locate: impl Fn(usize) -> ColumnLocation,
     ) -> Result<(), LinearSolveError> {
-        self.using_banded =
-            self.policy == LinearAlgebra::Auto && self.banded.assemble(jac).is_some();
+        self.using_banded = self.policy == LinearAlgebra::Banded;
         if self.using_banded {
+            self.banded.assemble(jac);
             self.banded
                 .factor()
                 .map_err(|column| LinearSolveError::Singular {
