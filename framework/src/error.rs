@@ -185,6 +185,7 @@ pub enum NewtonFailure {
     DampingUnderflow,
     /// The residual at the starting point is not finite.
     NonFiniteStart,
+
     /// The linear solve failed.
     Linear(String),
 }
@@ -194,6 +195,9 @@ pub enum NewtonFailure {
 pub struct NewtonReport {
     /// Iterations performed.
     pub iterations: usize,
+    /// Jacobians evaluated and factorised (fewer than the iterations when
+    /// they were reused, see [`crate::newton`]).
+    pub jacobians: usize,
     /// Scaled residual norm (max over rows) before each iteration and at the end.
     pub residual_norms: Vec<f64>,
     /// Scaled step norms of the Newton corrections.

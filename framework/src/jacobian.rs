@@ -11,7 +11,9 @@
 //! 32) to bound monomorphisation; wider ones are done in several passes. The derivative
 //! with respect to a continued parameter is just one more seeded direction.
 
-use num_dual::DualSVec64;
+use num_dual::{Dual64, DualSVec64};
+
+use crate::scalar::Scalar;
 
 use crate::discretise::Scheme;
 use crate::mesh::Mesh;
@@ -138,8 +140,32 @@ impl Jacobian {
     /// Row magnitudes `Σ_j |J_rj| (|u_j| + floor)`: the size of the terms that
     /// cancel in each residual row, used to make the residual test scale-free.
     pub fn row_magnitudes(&self, u: &[f64], floor: f64) -> Vec<f64> {
-        let mut out = vec![0.0; self.rows()];
-        self.for_each(|r, c, a| out[r] += a.abs() * (u[c].abs() + floor));
+        let (m, w, n) = (self.states, self.local_width(), self.intervals);
+        let weight: Vec<f64> = u.iter().map(|v| v.abs() + floor).collect();
+        let params = &weight[(n + 1) * m..];
+        let dot = |row: &[f64], weights: &[f64]| -> f64 {
+            row.iter().zip(weights).map(|(a, b)| a.abs() * b).sum()
+        };
+        let mut out = Vec::with_capacity(self.rows());
+        for (i, block) in self.blocks.chunks_exact(m * w).enumerate() {
+            let local = &weight[i * m..(i + 2) * m];
+            out.extend(
+                block
+                    .chunks_exact(w)
+                    .map(|row| dot(&row[..2 * m], local) + dot(&row[2 * m..], params)),
+            );
+        }
+        let (at_a, at_b) = (&weight[..m], &weight[n * m..(n + 1) * m]);
+        out.extend(self.boundary.chunks_exact(w).map(|row| {
+            dot(&row[..m], at_a) + dot(&row[m..2 * m], at_b) + dot(&row[2 * m..], params)
+        }));
+        if self.extra_rows > 0 {
+            out.extend(
+                self.extra
+                    .chunks_exact(self.columns())
+                    .map(|row| dot(row, &weight)),
+            );
+        }
         out
     }
 }
@@ -285,11 +311,29 @@ impl<M: Model> Assembly<'_, M> {
 
     /// The residual at `u` (interval rows, then boundary rows).
     pub fn residual(&self, u: &[f64], r: &mut [f64]) {
+        self.residual_in(u, r);
+    }
+
+    /// `J(u) v` without forming `J`: one evaluation of the residual in dual
+    /// numbers along `v` (about three residuals' cost).
+    pub fn jacobian_product(&self, u: &[f64], v: &[f64], out: &mut [f64]) {
+        let along: Vec<Dual64> = u.iter().zip(v).map(|(&a, &b)| Dual64::new(a, b)).collect();
+        let mut r = vec![Dual64::from(0.0); out.len()];
+        self.residual_in(&along, &mut r);
+        out.iter_mut().zip(&r).for_each(|(o, d)| *o = d.eps);
+    }
+
+    /// The residual in any scalar type.
+    fn residual_in<D: Scalar>(&self, u: &[D], r: &mut [D]) {
         let m = self.model.states();
         let n = self.mesh.intervals();
         let x = self.mesh.nodes();
-        let p = self.params_at(u);
-        let mut scratch = vec![0.0; self.scheme.scratch(m)];
+        let base = (n + 1) * m;
+        let mut p: Vec<D> = self.params.iter().map(|&v| D::from(v)).collect();
+        for (s, &idx) in self.active.iter().enumerate() {
+            p[idx] = u[base + s];
+        }
+        let mut scratch = vec![D::from(0.0); self.scheme.scratch(m)];
         for i in 0..n {
             self.scheme.interval_residual(
                 self.model,
@@ -309,16 +353,6 @@ impl<M: Model> Assembly<'_, M> {
             &p,
             &mut r[n * m..n * m + nb],
         );
-    }
-
-    /// All parameter values, with the active ones taken from the tail of `u`.
-    pub fn params_at(&self, u: &[f64]) -> Vec<f64> {
-        let base = (self.mesh.intervals() + 1) * self.model.states();
-        let mut p = self.params.to_vec();
-        for (s, &idx) in self.active.iter().enumerate() {
-            p[idx] = u[base + s];
-        }
-        p
     }
 }
 

@@ -9,8 +9,17 @@
 //! `relative_tolerance`, absolute floor `absolute_tolerance`) **and** every
 //! residual row is below `residual_tolerance` times the magnitude of the
 //! terms that cancel in it.
+//!
+//! **Jacobian reuse**: after a full step whose simplified correction shows a
+//! contraction `Θ = ‖Δ̄‖/‖Δ‖` below `jacobian_reuse`, the next iteration keeps
+//! the Jacobian and its factorisation (a chord step, costing one residual and
+//! one solve instead of a Jacobian and a factorisation). If a reused
+//! Jacobian's full step fails the monotonicity test, the iteration is redone
+//! with a fresh one, so damping always works with a current Jacobian.
 
-use crate::error::{ColumnLocation, NewtonError, NewtonFailure, NewtonReport, RowLocation};
+use crate::error::{
+    ColumnLocation, NewtonError, NewtonFailure, NewtonReport, RowLocation, SetupError,
+};
 use crate::jacobian::Jacobian;
 use crate::linalg::{LinearAlgebra, LinearSolver};
 
@@ -24,6 +33,8 @@ pub trait NonlinearSystem {
     fn residual(&self, u: &[f64], r: &mut [f64]);
     /// `jac = R'(u)`.
     fn jacobian(&self, u: &[f64], jac: &mut Jacobian);
+    /// `out = R'(u) v`, without forming the Jacobian.
+    fn jacobian_product(&self, u: &[f64], v: &[f64], out: &mut [f64]);
     /// Where row `row` comes from.
     fn row_location(&self, row: usize) -> RowLocation;
     /// Which unknown column `column` is.
@@ -44,6 +55,10 @@ pub struct NewtonOptions {
     pub residual_tolerance: f64,
     /// Smallest damping factor tried before giving up, in (0, 1].
     pub min_damping: f64,
+    /// Largest contraction `Θ` of a full step, in [0, 1), at which the next
+    /// iteration keeps the Jacobian and its factorisation (0: a fresh
+    /// Jacobian every iteration). See the module docs.
+    pub jacobian_reuse: f64,
     /// Linear solver policy.
     pub linear_algebra: LinearAlgebra,
 }
@@ -56,8 +71,67 @@ impl Default for NewtonOptions {
             absolute_tolerance: 1e-12,
             residual_tolerance: 1e-9,
             min_damping: 1e-5,
+            jacobian_reuse: 0.25,
             linear_algebra: LinearAlgebra::Banded,
         }
+    }
+}
+
+impl NewtonOptions {
+    /// Check every field against its documented range.
+    ///
+    /// # Errors
+    /// [`SetupError::OutOfRange`] naming the field (`newton.<field>`), its
+    /// value and the range.
+    pub fn validate(&self) -> Result<(), SetupError> {
+        let checks: [(&str, f64, bool, &str); 6] = [
+            (
+                "max_iterations",
+                self.max_iterations as f64,
+                self.max_iterations >= 1,
+                "[1, inf)",
+            ),
+            (
+                "relative_tolerance",
+                self.relative_tolerance,
+                self.relative_tolerance > 0.0,
+                "(0, inf)",
+            ),
+            (
+                "absolute_tolerance",
+                self.absolute_tolerance,
+                self.absolute_tolerance > 0.0,
+                "(0, inf)",
+            ),
+            (
+                "residual_tolerance",
+                self.residual_tolerance,
+                self.residual_tolerance > 0.0,
+                "(0, inf)",
+            ),
+            (
+                "min_damping",
+                self.min_damping,
+                self.min_damping > 0.0 && self.min_damping <= 1.0,
+                "(0, 1]",
+            ),
+            (
+                "jacobian_reuse",
+                self.jacobian_reuse,
+                (0.0..1.0).contains(&self.jacobian_reuse),
+                "[0, 1)",
+            ),
+        ];
+        for (field, value, ok, range) in checks {
+            if !ok || value.is_nan() {
+                return Err(SetupError::OutOfRange {
+                    name: format!("newton.{field}"),
+                    value,
+                    range: range.to_string(),
+                });
+            }
+        }
+        Ok(())
     }
 }
 
@@ -74,11 +148,10 @@ fn scaled_norm(v: &[f64], u: &[f64], options: &NewtonOptions) -> f64 {
     (sum / v.len().max(1) as f64).sqrt()
 }
 
-/// Largest scaled residual and its row.
-fn residual_test(r: &[f64], jac: &Jacobian, u: &[f64], options: &NewtonOptions) -> (f64, usize) {
-    let magnitudes = jac.row_magnitudes(u, options.absolute_tolerance);
+/// Largest `|r_i| / magnitude_i` and its row.
+fn worst_scaled_row(r: &[f64], magnitudes: &[f64]) -> (f64, usize) {
     r.iter()
-        .zip(&magnitudes)
+        .zip(magnitudes)
         .map(|(ri, mi)| ri.abs() / (mi + f64::MIN_POSITIVE))
         .enumerate()
         .fold((0.0, 0), |(best, at), (i, v)| {
@@ -107,6 +180,7 @@ pub fn solve<S: NonlinearSystem>(
     let mut jac = system.new_jacobian();
     let mut report = NewtonReport {
         iterations: 0,
+        jacobians: 0,
         residual_norms: Vec::new(),
         step_norms: Vec::new(),
         damping: Vec::new(),
@@ -127,15 +201,27 @@ pub fn solve<S: NonlinearSystem>(
     let mut trial = vec![0.0; n];
     let mut r_trial = vec![0.0; n];
     let mut simplified = vec![0.0; n];
-    for iteration in 0..options.max_iterations {
+    let mut magnitudes = Vec::new();
+    let mut reuse = false;
+    let mut previous_step = f64::NAN;
+    // An iteration whose reused Jacobian failed the monotonicity test is
+    // redone with a fresh one and not counted: at most one redo per iteration.
+    let mut iteration = 0;
+    while iteration < options.max_iterations {
         report.iterations = iteration + 1;
-        system.jacobian(&u, &mut jac);
-        let (res_norm, worst) = residual_test(&r, &jac, &u, options);
+        iteration += 1;
+        if !reuse {
+            system.jacobian(&u, &mut jac);
+            report.jacobians += 1;
+            // The row scales while this Jacobian is in use.
+            magnitudes = jac.row_magnitudes(&u, options.absolute_tolerance);
+            if let Err(e) = solver.factor(&jac, |c| system.column_location(c)) {
+                return fail(report, u, NewtonFailure::Linear(e.to_string()));
+            }
+        }
+        let (res_norm, worst) = worst_scaled_row(&r, &magnitudes);
         report.residual_norms.push(res_norm);
         report.worst_row = Some(system.row_location(worst));
-        if let Err(e) = solver.factor(&jac, |c| system.column_location(c)) {
-            return fail(report, u, NewtonFailure::Linear(e.to_string()));
-        }
         let mut step: Vec<f64> = r.iter().map(|v| -v).collect();
         if let Err(e) = solver.solve(&mut step) {
             return fail(report, u, NewtonFailure::Linear(e.to_string()));
@@ -146,7 +232,7 @@ pub fn solve<S: NonlinearSystem>(
             // In the region of quadratic convergence: take the full step and test the residual.
             u.iter_mut().zip(&step).for_each(|(x, d)| *x += d);
             system.residual(&u, &mut r);
-            let (res_norm, worst) = residual_test(&r, &jac, &u, options);
+            let (res_norm, worst) = worst_scaled_row(&r, &magnitudes);
             report.residual_norms.push(res_norm);
             report.worst_row = Some(system.row_location(worst));
             report.damping.push(1.0);
@@ -154,9 +240,13 @@ pub fn solve<S: NonlinearSystem>(
                 report.last_iterate = u;
                 return Ok(report);
             }
+            // Keep the Jacobian only if this correction was well below the last.
+            reuse = step_norm < options.jacobian_reuse * previous_step;
+            previous_step = step_norm;
             continue;
         }
-        damping = (damping * 2.0).min(1.0);
+        damping = if reuse { 1.0 } else { (damping * 2.0).min(1.0) };
+        let mut contraction = f64::INFINITY;
         loop {
             if damping < options.min_damping {
                 // No damped step reduces the (scaled) correction: either the
@@ -182,16 +272,35 @@ pub fn solve<S: NonlinearSystem>(
                     .for_each(|(s, v)| *s = -v);
                 if solver.solve(&mut simplified).is_ok() {
                     let simplified_norm = scaled_norm(&simplified, &trial, options);
+                    contraction = simplified_norm / step_norm;
                     if simplified_norm <= (1.0 - damping / 4.0) * step_norm || step_norm <= 1.0 {
                         break;
                     }
                 }
             }
+            if reuse {
+                // A stale Jacobian is no ground for damping: refresh it.
+                break;
+            }
             damping *= 0.5;
+        }
+        if reuse && !(contraction <= 1.0 - damping / 4.0 || step_norm <= 1.0) {
+            reuse = false;
+            iteration -= 1;
+            report.residual_norms.pop();
+            report.step_norms.pop();
+            continue;
         }
         report.damping.push(damping);
         std::mem::swap(&mut u, &mut trial);
         std::mem::swap(&mut r, &mut r_trial);
+        // Chord steps from here shrink the correction (now Θ·‖Δ‖) by Θ each:
+        // reuse only if they can reach the tolerance within the budget.
+        let needed = (contraction * step_norm).max(1.0).ln() / -contraction.ln();
+        reuse = damping == 1.0
+            && contraction < options.jacobian_reuse
+            && (iteration as f64) + needed < options.max_iterations as f64;
+        previous_step = step_norm;
         log::trace!("newton {iteration}: |R| = {res_norm:.3e}, |step| = {step_norm:.3e}, damping = {damping}");
     }
     fail(report, u, NewtonFailure::MaxIterations)

@@ -292,6 +292,7 @@ impl<M: Model> BvpProblem<M> {
     /// (with the report and last iterate) if Newton fails.
     pub fn solve(&self, guess: &Guess, options: &NewtonOptions) -> Result<Solution, SolveError> {
         self.check()?;
+        options.validate()?;
         let values = self.nodal_values(guess)?;
         let u0 = self.unknowns(&values, &self.free);
         let system = self.discretised(&self.free);
@@ -425,6 +426,10 @@ impl<M: Model> NonlinearSystem for Discretised<'_, M> {
 
     fn jacobian(&self, u: &[f64], jac: &mut Jacobian) {
         self.assembly.jacobian(u, jac);
+    }
+
+    fn jacobian_product(&self, u: &[f64], v: &[f64], out: &mut [f64]) {
+        self.assembly.jacobian_product(u, v, out);
     }
 
     fn row_location(&self, row: usize) -> RowLocation {

@@ -28,7 +28,7 @@ fn random(m: usize, n: usize, k: usize, e: usize, ends: &[(bool, bool)], seed: u
     let w = jac.local_width();
     for (r, &(a, b)) in ends.iter().enumerate() {
         for c in 0..w {
-            let used = (c < m && a) || (m <= c && c < 2 * m && b) || c >= 2 * m;
+            let used = c >= 2 * m || (c < m && a) || (m <= c && b);
             jac.boundary[r * w + c] = if used { v.next() } else { 0.0 };
         }
     }

@@ -45,6 +45,11 @@ impl<S: NonlinearSystem> NonlinearSystem for Arclength<'_, S> {
         self.inner.jacobian(u, jac);
         jac.set_extra_rows(&[self.direction]);
     }
+    fn jacobian_product(&self, u: &[f64], v: &[f64], out: &mut [f64]) {
+        let n = u.len();
+        self.inner.jacobian_product(u, v, &mut out[..n - 1]);
+        out[n - 1] = self.direction.iter().zip(v).map(|(c, x)| c * x).sum();
+    }
     fn row_location(&self, row: usize) -> RowLocation {
         self.inner.row_location(row)
     }
@@ -75,22 +80,50 @@ pub(crate) fn tangent<S: NonlinearSystem>(
     let mut jac = bordered.new_jacobian();
     bordered.jacobian(u, &mut jac);
     solver.factor(&jac, |col| system.column_location(col))?;
-    factored_tangent(solver, u.len(), weights)
+    let tau = last_column(solver, u.len())?;
+    Ok(normalised(tau, weights))
 }
 
-/// The unit tangent from the bordered matrix `solver` already holds, e.g.
-/// the last one of a converged corrector (at the last iterate but one, so
-/// off by the last Newton correction, ~ the tolerance): saves one Jacobian
-/// and one factorization per step.
-pub(crate) fn factored_tangent(
-    solver: &mut LinearSolver,
-    n: usize,
-    weights: &[f64],
-) -> Result<Vec<f64>, LinearSolveError> {
+/// `A⁻¹ e_n` with the factorisation `solver` holds.
+fn last_column(solver: &LinearSolver, n: usize) -> Result<Vec<f64>, LinearSolveError> {
     let mut tau = vec![0.0; n];
     tau[n - 1] = 1.0;
     solver.solve(&mut tau)?;
+    Ok(tau)
+}
+
+/// `τ / ‖τ‖` in the weighted norm.
+fn normalised(mut tau: Vec<f64>, weights: &[f64]) -> Vec<f64> {
     let norm = dot(weights, &tau, &tau).sqrt();
     tau.iter_mut().for_each(|t| *t /= norm);
-    Ok(tau)
+    tau
+}
+
+/// Refinement steps of a tangent taken from a nearby factorisation.
+const TANGENT_REFINEMENTS: usize = 2;
+
+/// The unit tangent at `u` from the bordered matrix `solver` already holds,
+/// factorised at a nearby point (the predictor of a chord corrector, or the
+/// last iterate but one of Newton): saves a Jacobian and a factorisation per
+/// step. The nearby matrix `Ã` gives `τ₀ = Ã⁻¹ e_n`, then iterative refinement
+/// `τ ← τ + Ã⁻¹ (e_n − A(u) τ)` with the true product `A(u) τ` (one dual
+/// evaluation of the residual) removes the offset — each step by the chord's
+/// contraction — so that slope signs near an extremum come out right.
+pub(crate) fn factored_tangent<S: NonlinearSystem>(
+    bordered: &Arclength<'_, S>,
+    u: &[f64],
+    solver: &mut LinearSolver,
+    weights: &[f64],
+) -> Result<Vec<f64>, LinearSolveError> {
+    let n = u.len();
+    let mut tau = last_column(solver, n)?;
+    let mut correction = vec![0.0; n];
+    for _ in 0..TANGENT_REFINEMENTS {
+        bordered.jacobian_product(u, &tau, &mut correction);
+        correction.iter_mut().for_each(|c| *c = -*c);
+        correction[n - 1] += 1.0;
+        solver.solve(&mut correction)?;
+        tau.iter_mut().zip(&correction).for_each(|(t, c)| *t += c);
+    }
+    Ok(normalised(tau, weights))
 }

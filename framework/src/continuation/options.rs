@@ -180,7 +180,7 @@ impl ContinuationOptions {
                 return Err(range_error(field, value, range));
             }
         }
-        Ok(())
+        self.newton.validate()
     }
 }
 
@@ -206,5 +206,12 @@ mod tests {
         };
         let e = o.validate().unwrap_err().to_string();
         assert!(e.contains("theta = 1.5"), "{e}");
+        let mut o = ContinuationOptions::default();
+        o.newton.jacobian_reuse = 1.0;
+        let e = o.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("newton.jacobian_reuse = 1 is outside [0, 1)"),
+            "{e}"
+        );
     }
 }

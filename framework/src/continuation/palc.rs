@@ -400,9 +400,10 @@ impl Palc {
                     continue;
                 }
             };
-            // The corrector's last factorization is the bordered matrix at
-            // (nearly) u_new; a fresh one only if that solve fails.
-            let tau_new = match factored_tangent(&mut solver, n, &run.weights)
+            // The corrector's last factorisation is the bordered matrix at the
+            // predictor or at an iterate near u_new; a fresh one only if that
+            // solve fails.
+            let tau_new = match factored_tangent(&corrector, &u_new, &mut solver, &run.weights)
                 .or_else(|_| tangent(&system, &u_new, &direction, &run.weights, &mut solver))
             {
                 Ok(t) => t,

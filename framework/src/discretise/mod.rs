@@ -138,6 +138,10 @@ impl Scheme {
         let scale = -wm * c;
         for (out, fm) in block.chunks_exact_mut(w).zip(dm.chunks_exact(wd)) {
             for (row, &coefficient) in product.chunks_exact(w).zip(&fm[..m]) {
+                // ∂f/∂y is mostly structural zeros (`W' = dW`, unread states).
+                if coefficient == 0.0 {
+                    continue;
+                }
                 let a = scale * coefficient;
                 out.iter_mut().zip(row).for_each(|(o, v)| *o += a * v);
             }

@@ -13,6 +13,8 @@ pub struct BandedLu {
     pattern: Option<Pattern>,
     ab: Vec<f64>,
     pivots: Vec<usize>,
+    /// `1 / U_jj`, so that the back substitution multiplies.
+    inverse_diagonal: Vec<f64>,
 }
 
 impl BandedLu {
@@ -27,7 +29,10 @@ impl BandedLu {
         }
     }
 
-    /// Factorise in place.
+    /// Factorise in place. Column `j` of the matrix is the slice
+    /// `ab[j·ldab..(j+1)·ldab]`, entry `(i, j)` at offset `kl + ku + i − j` in
+    /// it: the part below the diagonal, and the part of every later column
+    /// that step `j` updates, are contiguous.
     ///
     /// # Errors
     /// The column whose pivot is zero (or not finite).
@@ -36,21 +41,19 @@ impl BandedLu {
             return Ok(());
         };
         let (n, kl, ku) = (pattern.n, pattern.kl, pattern.ku);
-        let ldab = pattern.ldab();
-        // Entry (i, j) of the matrix lives at `j·ldab + kl + ku + i − j`, so
-        // column j below the diagonal is contiguous, and so is the part of
-        // every later column that the update of step j touches.
-        let at = |i: usize, j: usize| j * ldab + kl + ku + i - j;
+        let (ldab, d) = (pattern.ldab(), kl + ku);
         let ab = &mut self.ab;
         self.pivots.clear();
         self.pivots.resize(n, 0);
+        self.inverse_diagonal.clear();
+        self.inverse_diagonal.resize(n, 0.0);
         let mut ju = 0usize;
         let mut multipliers = vec![0.0; kl];
         for j in 0..n {
             let km = kl.min(n - 1 - j);
-            let diag = at(j, j);
+            let column = &mut ab[j * ldab..(j + 1) * ldab];
             let (p, best) =
-                ab[diag..=diag + km]
+                column[d..=d + km]
                     .iter()
                     .enumerate()
                     .fold((0, -1.0), |(p, best), (r, v)| {
@@ -65,24 +68,26 @@ impl BandedLu {
                 return Err(pattern.original_column(j));
             }
             ju = ju.max((j + ku + p).min(n - 1));
-            if p != 0 {
-                for c in j..=ju {
-                    ab.swap(at(j, c), at(j + p, c));
-                }
-            }
-            let pivot = ab[diag];
+            column.swap(d, d + p);
+            let inverse = 1.0 / column[d];
+            self.inverse_diagonal[j] = inverse;
             for (l, v) in multipliers[..km]
                 .iter_mut()
-                .zip(&mut ab[diag + 1..=diag + km])
+                .zip(&mut column[d + 1..=d + km])
             {
-                *v /= pivot;
+                *v *= inverse;
                 *l = *v;
             }
-            for c in j + 1..=ju {
-                let top = at(j, c);
-                let value = ab[top];
+            let later = ab[(j + 1) * ldab..(ju + 1) * ldab].chunks_exact_mut(ldab);
+            for (offset, column) in later.enumerate() {
+                // Row j sits at `d − 1 − offset` in column `j + 1 + offset`.
+                let top = d - 1 - offset;
+                if p != 0 {
+                    column.swap(top, top + p);
+                }
+                let value = column[top];
                 if value != 0.0 {
-                    ab[top + 1..=top + km]
+                    column[top + 1..=top + km]
                         .iter_mut()
                         .zip(&multipliers[..km])
                         .for_each(|(t, l)| *t -= l * value);
@@ -98,37 +103,33 @@ impl BandedLu {
             return;
         };
         let (n, kl, ku) = (pattern.n, pattern.kl, pattern.ku);
-        let ldab = pattern.ldab();
-        let at = |i: usize, j: usize| j * ldab + kl + ku + i - j;
-        let ab = &self.ab;
+        let (ldab, d) = (pattern.ldab(), kl + ku);
         let mut x: Vec<f64> = pattern
             .rhs_row
             .iter()
             .map(|&r| if r == ZERO_RHS { 0.0 } else { b[r] })
             .collect();
-        for j in 0..n {
+        for (j, column) in self.ab.chunks_exact(ldab).enumerate() {
             let p = self.pivots[j];
             if p != j {
                 x.swap(j, p);
             }
             let xj = x[j];
             let km = kl.min(n - 1 - j);
-            let diag = at(j, j);
             x[j + 1..=j + km]
                 .iter_mut()
-                .zip(&ab[diag + 1..=diag + km])
+                .zip(&column[d + 1..=d + km])
                 .for_each(|(xi, l)| *xi -= l * xj);
         }
-        let reach = kl + ku;
         for j in (0..n).rev() {
-            let diag = at(j, j);
-            x[j] /= ab[diag];
+            let column = &self.ab[j * ldab..(j + 1) * ldab];
+            x[j] *= self.inverse_diagonal[j];
             let xj = x[j];
-            let top = j.saturating_sub(reach);
+            let top = j.saturating_sub(d);
             // Column j from row `top` down to the diagonal is contiguous.
             x[top..j]
                 .iter_mut()
-                .zip(&ab[diag - (j - top)..diag])
+                .zip(&column[d - (j - top)..d])
                 .for_each(|(xi, u)| *xi -= u * xj);
         }
         pattern.gather(&x, b);
