@@ -204,6 +204,7 @@ pub fn solve<S: NonlinearSystem>(
     let mut magnitudes = Vec::new();
     let mut reuse = false;
     let mut previous_step = f64::NAN;
+    let mut chord_step: Option<Vec<f64>> = None;
     // An iteration whose reused Jacobian failed the monotonicity test is
     // redone with a fresh one and not counted: at most one redo per iteration.
     let mut iteration = 0;
@@ -222,10 +223,18 @@ pub fn solve<S: NonlinearSystem>(
         let (res_norm, worst) = worst_scaled_row(&r, &magnitudes);
         report.residual_norms.push(res_norm);
         report.worst_row = Some(system.row_location(worst));
-        let mut step: Vec<f64> = r.iter().map(|v| -v).collect();
-        if let Err(e) = solver.solve(&mut step) {
-            return fail(report, u, NewtonFailure::Linear(e.to_string()));
-        }
+        // With the Jacobian kept, the simplified correction of the last
+        // monotonicity test is already this iteration's step.
+        let step = match chord_step.take() {
+            Some(step) if reuse => step,
+            _ => {
+                let mut step: Vec<f64> = r.iter().map(|v| -v).collect();
+                if let Err(e) = solver.solve(&mut step) {
+                    return fail(report, u, NewtonFailure::Linear(e.to_string()));
+                }
+                step
+            }
+        };
         let step_norm = scaled_norm(&step, &u, options);
         report.step_norms.push(step_norm);
         if step_norm <= 1.0 && res_norm <= options.residual_tolerance.sqrt() {
@@ -300,6 +309,9 @@ pub fn solve<S: NonlinearSystem>(
         reuse = damping == 1.0
             && contraction < options.jacobian_reuse
             && (iteration as f64) + needed < options.max_iterations as f64;
+        if reuse {
+            chord_step = Some(simplified.clone());
+        }
         previous_step = step_norm;
         log::trace!("newton {iteration}: |R| = {res_norm:.3e}, |step| = {step_norm:.3e}, damping = {damping}");
     }
