@@ -229,3 +229,22 @@ fn split_geometry_mesh_convergence() {
     );
     assert!(estimate < 1e-6 * fc[0]);
 }
+
+#[test]
+fn force_falling_from_the_start_is_not_taken_for_the_jump_out() {
+    // A small pressurised membrane in the JKR regime (Fig 8a, 𝓡_f = 20,
+    // λ_E = 126.5, λ_p = 4e5): the force falls all the way from the
+    // pressed-in start to the located jump-out fold (F ≈ 0.49). The pull-off
+    // lies before the start, which must be said, not replaced by the fold.
+    let input = Dimensionless {
+        lambda_p: 4e5,
+        ..dimensionless(126.4911064, 20.0)
+    };
+    let problem = MicroProblem::rescaled(Lj39, &input, 0.05, Scheme::Collocation).unwrap();
+    match problem.pull_off(&mut ()) {
+        Err(tabor_models::error::ModelError::PeakBeforeStart { force, .. }) => {
+            assert!(force > 1.0, "force at the start {force}")
+        }
+        other => panic!("expected PeakBeforeStart, got {other:?}"),
+    }
+}

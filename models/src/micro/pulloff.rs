@@ -387,6 +387,13 @@ impl<L: TractionLaw> MicroProblem<L> {
                 Some((kind, s.located.as_deref()?))
             })
             .max_by(|a, b| a.1.solution.outputs[0].total_cmp(&b.1.solution.outputs[0]));
+        // Retracting, the attached segment starts at the first point: a
+        // larger force there means the maximum lies at or before the start.
+        let start_force = branch.points.first().map(|p| p.outputs[0]);
+        let best = best.filter(|(_, located)| {
+            retraction.direction != Direction::Increasing
+                || start_force.is_none_or(|f| located.solution.outputs[0] >= f)
+        });
         let Some((kind, coarse)) = best else {
             let rf = self.problem.model().inner.rf;
             let contact = branch
