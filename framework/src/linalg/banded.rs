@@ -116,21 +116,29 @@ impl BandedLu {
             }
             let xj = x[j];
             let km = kl.min(n - 1 - j);
-            x[j + 1..=j + km]
-                .iter_mut()
-                .zip(&column[d + 1..=d + km])
-                .for_each(|(xi, l)| *xi -= l * xj);
+            if km > 0 {
+                // x[j+1] first: the next column waits for it.
+                x[j + 1] -= column[d + 1] * xj;
+                x[j + 2..=j + km]
+                    .iter_mut()
+                    .zip(&column[d + 2..=d + km])
+                    .for_each(|(xi, l)| *xi -= l * xj);
+            }
         }
         for j in (0..n).rev() {
             let column = &self.ab[j * ldab..(j + 1) * ldab];
             x[j] *= self.inverse_diagonal[j];
             let xj = x[j];
             let top = j.saturating_sub(d);
-            // Column j from row `top` down to the diagonal is contiguous.
-            x[top..j]
-                .iter_mut()
-                .zip(&column[d - (j - top)..d])
-                .for_each(|(xi, u)| *xi -= u * xj);
+            if top < j {
+                // x[j−1] first: the next column waits for it. Column j from
+                // row `top` down to the diagonal is contiguous.
+                x[j - 1] -= column[d - 1] * xj;
+                x[top..j - 1]
+                    .iter_mut()
+                    .zip(&column[d - (j - top)..d - 1])
+                    .for_each(|(xi, u)| *xi -= u * xj);
+            }
         }
         pattern.gather(&x, b);
     }
