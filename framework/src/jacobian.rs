@@ -3,21 +3,22 @@
 //!
 //! The model is differentiated where the schemes evaluate it: at every node
 //! (shared by its two intervals) and at every interval midpoint, by one
-//! evaluation of `f` with a vector dual number seeded on the `m` states and
-//! the `k` active parameters there; the scheme's own formula then gives the
-//! local block by the chain rule (`Scheme::interval_jacobian`). The
-//! boundary rows are seeded directly on `y(a)`, `y(b)` and the parameters.
-//! Widths are rounded up to a few size classes (2, 4, 6, 8, 10, 12, 16, 24,
-//! 32) to bound monomorphisation; wider ones are done in several passes. The derivative
-//! with respect to a continued parameter is just one more seeded direction.
+//! evaluation of `f` with a vector dual number seeded on the states `f`
+//! reads ([`Model::read_states`]) and the `k` active parameters there; the
+//! scheme's own formula then gives the local block by the chain rule
+//! (`Scheme::interval_jacobian`). The boundary rows are seeded directly on
+//! `y(a)`, `y(b)` and the parameters. Widths are rounded up to a few size
+//! classes (2, 4, 6, 8, 10, 12, 16, 24, 32) to bound monomorphisation; wider
+//! ones are done in several passes. The derivative with respect to a
+//! continued parameter is just one more seeded direction, and a product
+//! `J v` is one residual evaluated in `Dual64` along `v`.
 
 use num_dual::{Dual64, DualSVec64};
-
-use crate::scalar::Scalar;
 
 use crate::discretise::Scheme;
 use crate::mesh::Mesh;
 use crate::model::Model;
+use crate::scalar::Scalar;
 
 /// The Jacobian of a discretised BVP in block form (see [`crate::discretise`]).
 #[derive(Clone, Debug, Default)]

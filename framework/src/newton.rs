@@ -13,9 +13,11 @@
 //! **Jacobian reuse**: after a full step whose simplified correction shows a
 //! contraction `Θ = ‖Δ̄‖/‖Δ‖` below `jacobian_reuse`, the next iteration keeps
 //! the Jacobian and its factorisation (a chord step, costing one residual and
-//! one solve instead of a Jacobian and a factorisation). If a reused
-//! Jacobian's full step fails the monotonicity test, the iteration is redone
-//! with a fresh one, so damping always works with a current Jacobian.
+//! one solve instead of a Jacobian and a factorisation), provided such steps
+//! can reach the tolerance within the iteration budget; the simplified
+//! correction already computed is that step. If a reused Jacobian's full
+//! step fails the monotonicity test, the iteration is redone with a fresh
+//! one, so damping always works with a current Jacobian.
 
 use crate::error::{
     ColumnLocation, NewtonError, NewtonFailure, NewtonReport, RowLocation, SetupError,
