@@ -258,6 +258,7 @@ pub fn solve<S: NonlinearSystem>(
         }
         damping = if reuse { 1.0 } else { (damping * 2.0).min(1.0) };
         let mut contraction = f64::INFINITY;
+        let mut accepted = false;
         loop {
             if damping < options.min_damping {
                 // No damped step reduces the (scaled) correction: either the
@@ -284,7 +285,9 @@ pub fn solve<S: NonlinearSystem>(
                 if solver.solve(&mut simplified).is_ok() {
                     let simplified_norm = scaled_norm(&simplified, &trial, options);
                     contraction = simplified_norm / step_norm;
-                    if simplified_norm <= (1.0 - damping / 4.0) * step_norm || step_norm <= 1.0 {
+                    accepted =
+                        simplified_norm <= (1.0 - damping / 4.0) * step_norm || step_norm <= 1.0;
+                    if accepted {
                         break;
                     }
                 }
@@ -295,7 +298,7 @@ pub fn solve<S: NonlinearSystem>(
             }
             damping *= 0.5;
         }
-        if reuse && !(contraction <= 1.0 - damping / 4.0 || step_norm <= 1.0) {
+        if reuse && !accepted {
             reuse = false;
             iteration -= 1;
             report.residual_norms.pop();

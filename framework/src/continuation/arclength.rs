@@ -103,16 +103,18 @@ fn normalised(mut tau: Vec<f64>, weights: &[f64]) -> Vec<f64> {
 const TANGENT_REFINEMENTS: usize = 2;
 
 /// The unit tangent at `u` from the bordered matrix `solver` already holds,
-/// factorised at a nearby point (the predictor of a chord corrector, or the
-/// last iterate but one of Newton): saves a Jacobian and a factorisation per
-/// step. The nearby matrix `Ã` gives `τ₀ = Ã⁻¹ e_n`, then iterative refinement
-/// `τ ← τ + Ã⁻¹ (e_n − A(u) τ)` with the true product `A(u) τ` (one dual
-/// evaluation of the residual) removes the offset — each step by the chord's
-/// contraction — so that slope signs near an extremum come out right.
+/// factorised at a nearby point (the corrector's last fresh Jacobian, which
+/// Newton may have kept for later iterates): saves a Jacobian and a
+/// factorisation per step. The nearby matrix `Ã` gives `τ₀ = Ã⁻¹ e_n`, then
+/// iterative refinement `τ ← τ + Ã⁻¹ (e_n − A(u) τ)` with the true product
+/// `A(u) τ` (one dual evaluation of the residual) removes the offset — each
+/// step by the contraction of `Ã` — so that slope signs near an extremum
+/// come out right (without it, slopes near zero came out with the wrong sign
+/// and gave spurious extrema).
 pub(crate) fn factored_tangent<S: NonlinearSystem>(
     bordered: &Arclength<'_, S>,
     u: &[f64],
-    solver: &mut LinearSolver,
+    solver: &LinearSolver,
     weights: &[f64],
 ) -> Result<Vec<f64>, LinearSolveError> {
     let n = u.len();

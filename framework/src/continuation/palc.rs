@@ -400,10 +400,9 @@ impl Palc {
                     continue;
                 }
             };
-            // The corrector's last factorisation is the bordered matrix at the
-            // predictor or at an iterate near u_new; a fresh one only if that
-            // solve fails.
-            let tau_new = match factored_tangent(&corrector, &u_new, &mut solver, &run.weights)
+            // The corrector's last factorisation is the bordered matrix at an
+            // iterate near u_new; a fresh one only if that solve fails.
+            let tau_new = match factored_tangent(&corrector, &u_new, &solver, &run.weights)
                 .or_else(|_| tangent(&system, &u_new, &direction, &run.weights, &mut solver))
             {
                 Ok(t) => t,

@@ -237,7 +237,6 @@ impl Pattern {
                 ku = ku.max(c - r);
             }
         }
-        let ldab = 2 * kl + ku + 1;
         let mut pattern = Self {
             shape,
             n,
@@ -250,6 +249,7 @@ impl Pattern {
             extra: vec![(0, 0.0); jac.extra.len()],
             constants: Vec::new(),
         };
+        let ldab = pattern.ldab();
         for (r, c, source) in entries {
             let at = c * ldab + kl + ku + r - c;
             match source {
