@@ -310,22 +310,17 @@ impl<M: Model> Assembly<'_, M> {
         }
     }
 
-    /// The residual at `u` (interval rows, then boundary rows).
-    pub fn residual(&self, u: &[f64], r: &mut [f64]) {
-        self.residual_in(u, r);
-    }
-
     /// `J(u) v` without forming `J`: one evaluation of the residual in dual
     /// numbers along `v` (about three residuals' cost).
     pub fn jacobian_product(&self, u: &[f64], v: &[f64], out: &mut [f64]) {
         let along: Vec<Dual64> = u.iter().zip(v).map(|(&a, &b)| Dual64::new(a, b)).collect();
         let mut r = vec![Dual64::from(0.0); out.len()];
-        self.residual_in(&along, &mut r);
+        self.residual(&along, &mut r);
         out.iter_mut().zip(&r).for_each(|(o, d)| *o = d.eps);
     }
 
-    /// The residual in any scalar type.
-    fn residual_in<D: Scalar>(&self, u: &[D], r: &mut [D]) {
+    /// The residual at `u` (interval rows, then boundary rows), in any scalar type.
+    pub fn residual<D: Scalar>(&self, u: &[D], r: &mut [D]) {
         let m = self.model.states();
         let n = self.mesh.intervals();
         let x = self.mesh.nodes();
