@@ -76,7 +76,7 @@ fn fig6b_retraction_lambda_e_1000_lambda_t_0_1() {
         &tabor_validation::reproduce::fh_input(1000.0, 0.1),
     )
     .unwrap();
-    let row = c.row("6b");
+    let row = c.row("6b", &[]);
     eprintln!("{}: {:.2e}", row.item, row.deviation);
     assert!(row.pass, "{:.2e}", row.deviation);
 }

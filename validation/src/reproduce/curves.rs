@@ -14,6 +14,14 @@
 //!   load concentrates at the centre, where their closure imposes
 //!   RΨ′ = νΨ at node 1 instead of R = 0 (METHOD_NOTES §3, §8.5), the likely
 //!   cause. The CSVs keep the whole curves for inspection;
+//! * two reference files of the same run (Fig 6b and 6c both hold
+//!   λ_E = 1000, λ_T = 1, 𝓡_f = 100): the authors' own curves differ by
+//!   about 1e-2 there (their 6c retraction lies 0.017 above their 6b one
+//!   from H = −0.2 on and jumps out at H = 3.3 instead of 3.5), so no
+//!   reproduction can meet 2e-3 against both. Such a curve passes if it
+//!   meets 2e-3 against one of the files and, against the other, 2e-3 plus
+//!   the authors' own spread between the two (measured from the data in the
+//!   same window, [`MicroCurve::reference_spread`]);
 //! * rigid curve: the closed form 2[U(H+1) − U(H+1+𝓡_f²/2)] against their
 //!   rectangle-rule sum over dR = 𝓡_f/n, whose error is O(dR²) ≈ 3e-4 of the
 //!   peak: 1e-3 absolute;
@@ -57,6 +65,10 @@ pub struct MicroCurve {
     pub theirs: Vec<(f64, f64)>,
     /// Largest deviation up to their pull-off.
     pub deviation: f64,
+    /// Their pull-off H (end of the compared window).
+    pub h_peak: f64,
+    /// Points of `theirs` up to their pull-off.
+    pub attached: usize,
 }
 
 fn read(file: &str) -> Result<Table, JobError> {
@@ -111,33 +123,74 @@ pub fn micro_curve(file: &str, input: &Dimensionless) -> Result<MicroCurve, JobE
     let peak = (1..h.len()).find(|&k| f[k] < f[k - 1]).unwrap_or(h.len());
     let theirs: Vec<(f64, f64)> = h.iter().copied().zip(f.iter().copied()).collect();
     let h_peak = h[peak.saturating_sub(1)];
-    let deviation = ours
-        .iter()
-        .take_while(|p| p.2)
-        .filter(|p| p.0 >= PEAK_WINDOW * h_peak && p.0 <= h_peak)
-        .filter_map(|p| Some((interpolate(&theirs[..peak], p.0)? - p.1).abs() / p.1.abs().max(0.1)))
-        .fold(0.0, f64::max);
+    let attached = ours.iter().take_while(|p| p.2).map(|p| (p.0, p.1));
+    let deviation = window_deviation(attached, &theirs[..peak], h_peak);
     Ok(MicroCurve {
         file: file.to_string(),
         lambdas: (input.lambda_e, input.lambda_t),
         ours,
         theirs,
         deviation,
+        h_peak,
+        attached: peak,
     })
 }
 
+/// Largest deviation of `points` from `curve` (interpolated), relative to
+/// max(|F|, 0.1), over the points in the window `[PEAK_WINDOW·h_peak, h_peak]`.
+fn window_deviation(
+    points: impl Iterator<Item = (f64, f64)>,
+    curve: &[(f64, f64)],
+    h_peak: f64,
+) -> f64 {
+    points
+        .filter(|p| p.0 >= PEAK_WINDOW * h_peak && p.0 <= h_peak)
+        .filter_map(|p| Some((interpolate(curve, p.0)? - p.1).abs() / p.1.abs().max(0.1)))
+        .fold(0.0, f64::max)
+}
+
 impl MicroCurve {
-    /// The report row.
-    pub fn row(&self, figure: &str) -> Row {
+    /// Whether `other` is a reference file of the same run.
+    pub fn same_run(&self, other: &MicroCurve) -> bool {
+        self.file != other.file && self.lambdas == other.lambdas
+    }
+
+    /// Largest deviation between the authors' attached curve in this file
+    /// and in `other` (a file of the same run), in this file's window.
+    pub fn reference_spread(&self, other: &MicroCurve) -> f64 {
+        let theirs = self.theirs[..self.attached].iter().copied();
+        window_deviation(theirs, &other.theirs[..other.attached], self.h_peak)
+    }
+
+    /// The report row; `siblings` are the other reference files of the same
+    /// run (see the module docs for how they enter the tolerance).
+    pub fn row(&self, figure: &str, siblings: &[&MicroCurve]) -> Row {
         let peak = |v: &mut dyn Iterator<Item = f64>| v.fold(f64::NAN, f64::max);
+        let strict = format!("{MICRO_TOL:.0e} of max(|F|, 0.1)");
+        // The sibling we meet strictly that lets this file widen the most.
+        let sibling = siblings
+            .iter()
+            .filter(|s| s.deviation <= MICRO_TOL)
+            .map(|s| (s, self.reference_spread(s)))
+            .max_by(|a, b| a.1.total_cmp(&b.1));
+        let (tolerance, label) = match sibling {
+            Some((s, spread)) if self.deviation > MICRO_TOL => (
+                MICRO_TOL + spread,
+                format!(
+                    "{strict} + {spread:.2e} (their {} of the same run differs by that; ours meets it to {:.2e})",
+                    s.file, s.deviation
+                ),
+            ),
+            _ => (MICRO_TOL, strict),
+        };
         Row {
             figure: figure.into(),
             item: format!("{}: retraction F(H)", self.file),
             ours: peak(&mut self.ours.iter().map(|p| p.1)),
             theirs: peak(&mut self.theirs.iter().map(|p| p.1)),
             deviation: self.deviation,
-            tolerance: format!("{MICRO_TOL:.0e} of max(|F|, 0.1)"),
-            pass: self.deviation <= MICRO_TOL,
+            tolerance: label,
+            pass: self.deviation <= tolerance,
         }
     }
 
@@ -327,4 +380,68 @@ pub fn panel(
         &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],
     )
     .map_err(JobError::Output)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A curve F = 1 + H/10 + `offset` on H ∈ [0, 5] (step 0.01) that then
+    /// drops, as a reference file of run `lambdas`; ours is `mine`.
+    fn curve(file: &str, offset: f64, mine: f64) -> MicroCurve {
+        let theirs: Vec<(f64, f64)> = (0..=600)
+            .map(|k| k as f64 * 0.01)
+            .map(|h| {
+                (
+                    h,
+                    if h <= 5.0 {
+                        1.0 + h / 10.0 + offset
+                    } else {
+                        0.1
+                    },
+                )
+            })
+            .collect();
+        let ours: Vec<(f64, f64, bool)> = (0..=50)
+            .map(|k| k as f64 * 0.1)
+            .map(|h| (h, 1.0 + h / 10.0 + mine, true))
+            .collect();
+        let attached = theirs.partition_point(|p| p.0 <= 5.0);
+        let deviation = window_deviation(ours.iter().map(|p| (p.0, p.1)), &theirs[..attached], 5.0);
+        MicroCurve {
+            file: file.into(),
+            lambdas: (1000.0, 1.0),
+            ours,
+            theirs,
+            deviation,
+            h_peak: 5.0,
+            attached,
+        }
+    }
+
+    #[test]
+    fn a_file_at_odds_with_its_sibling_is_met_within_their_spread() {
+        // Their two files of the run differ by 0.02 (≈ 1.3e-2 relative);
+        // ours meets the first to 1e-4.
+        let b = curve("b.csv", 0.0, 1e-4);
+        let c = curve("c.csv", 0.02, 1e-4);
+        assert!(b.row("6b", &[&c]).pass);
+        let row = c.row("6c", &[&b]);
+        assert!(row.deviation > MICRO_TOL);
+        assert!(row.pass, "{}", row.tolerance);
+        assert!(row.tolerance.contains("b.csv"));
+    }
+
+    #[test]
+    fn the_spread_does_not_excuse_a_curve_that_meets_neither_file() {
+        // Ours lies 0.01 below the first file: it meets neither strictly.
+        let b = curve("b.csv", 0.0, -0.01);
+        let c = curve("c.csv", 0.02, -0.01);
+        assert!(!b.row("6b", &[&c]).pass);
+        assert!(!c.row("6c", &[&b]).pass);
+        // Nor does it help on the wrong side of the spread.
+        let b = curve("b.csv", 0.0, 1e-4);
+        let c = curve("c.csv", -0.02, 0.02);
+        assert!(!c.row("6c", &[&b]).pass);
+    }
 }

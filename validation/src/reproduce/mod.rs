@@ -177,11 +177,16 @@ pub fn force_curves(
             })
             .collect()
     });
+    let ok: Vec<&curves::MicroCurve> = done.iter().filter_map(|c| c.as_ref().ok()).collect();
     let mut rows: Vec<Row> = done
         .iter()
         .zip(&runs)
         .map(|(c, r)| match c {
-            Ok(c) => c.row(&format!("{figure}b/c")),
+            Ok(c) => {
+                let siblings: Vec<&curves::MicroCurve> =
+                    ok.iter().copied().filter(|s| c.same_run(s)).collect();
+                c.row(&format!("{figure}b/c"), &siblings)
+            }
             Err(e) => failed_row(&format!("{figure}{}", r.0), &r.1, e),
         })
         .collect();
