@@ -329,19 +329,8 @@ impl<M: Model> Assembly<'_, M> {
         for (s, &idx) in self.active.iter().enumerate() {
             p[idx] = u[base + s];
         }
-        let mut scratch = vec![D::from(0.0); self.scheme.scratch(m)];
-        for i in 0..n {
-            self.scheme.interval_residual(
-                self.model,
-                x[i],
-                x[i + 1],
-                &u[i * m..(i + 1) * m],
-                &u[(i + 1) * m..(i + 2) * m],
-                &p,
-                &mut scratch,
-                &mut r[i * m..(i + 1) * m],
-            );
-        }
+        self.scheme
+            .interval_residuals(self.model, x, &u[..base], &p, &mut r[..n * m]);
         let nb = self.model.boundary_conditions();
         self.model.boundary(
             &u[..m],

@@ -6,26 +6,22 @@ use crate::model::Model;
 use crate::scalar::Scalar;
 
 /// `(y_b − y_a)/h − (f_a + 4 f_m + f_b)/6` with the Hermite midpoint
-/// `y_m = (y_a + y_b)/2 + h (f_a − f_b)/8`.
-#[allow(clippy::too_many_arguments)]
+/// `y_m = (y_a + y_b)/2 + h (f_a − f_b)/8`, from the interval `(x_a, x_b)`,
+/// its end values `ends = ([y_a, y_b], [f_a, f_b])` and `2m` of scratch.
 pub(super) fn lobatto_residual<M: Model, D: Scalar>(
     model: &M,
-    xa: f64,
-    xb: f64,
-    ya: &[D],
-    yb: &[D],
+    (xa, xb): (f64, f64),
+    (y, f): (&[D], &[D]),
     p: &[D],
     scratch: &mut [D],
     out: &mut [D],
 ) {
-    let m = ya.len();
+    let m = out.len();
     let h = xb - xa;
-    let (fa, rest) = scratch.split_at_mut(m);
-    let (fb, rest) = rest.split_at_mut(m);
-    let (ym, rest) = rest.split_at_mut(m);
+    let (ya, yb) = y.split_at(m);
+    let (fa, fb) = f.split_at(m);
+    let (ym, rest) = scratch.split_at_mut(m);
     let fm = &mut rest[..m];
-    model.rhs(xa, ya, p, fa);
-    model.rhs(xb, yb, p, fb);
     for j in 0..m {
         ym[j] = (ya[j] + yb[j]) * 0.5 + (fa[j] - fb[j]) * (h / 8.0);
     }

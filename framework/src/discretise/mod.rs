@@ -148,28 +148,43 @@ impl Scheme {
         }
     }
 
-    /// Scalars of scratch space needed by [`Scheme::interval_residual`] for `m` states.
-    pub(crate) fn scratch(self, m: usize) -> usize {
-        4 * m
-    }
-
-    /// The residual of one interval `[xa, xb]`, written to `out` (`m` values).
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn interval_residual<M: Model, D: Scalar>(
+    /// The residuals of every interval of the mesh `x` (`m` rows each, in
+    /// interval order) at the nodal `values`, written to `out`.
+    ///
+    /// Collocation evaluates `f` once per node (each node's value serves the
+    /// two intervals that share it) and once per midpoint: `2N + 1`
+    /// evaluations of `f` instead of `3N`. The box scheme needs only the
+    /// midpoints.
+    pub(crate) fn interval_residuals<M: Model, D: Scalar>(
         self,
         model: &M,
-        xa: f64,
-        xb: f64,
-        ya: &[D],
-        yb: &[D],
+        x: &[f64],
+        values: &[D],
         p: &[D],
-        scratch: &mut [D],
         out: &mut [D],
     ) {
+        let m = model.states();
+        let zero = D::from(0.0);
+        let mut scratch = vec![zero; 2 * m];
         match self {
-            Self::FiniteDifference => fd::box_residual(model, xa, xb, ya, yb, p, scratch, out),
+            Self::FiniteDifference => {
+                for (i, (xs, r)) in x.windows(2).zip(out.chunks_exact_mut(m)).enumerate() {
+                    let (ya, yb) = (
+                        &values[i * m..(i + 1) * m],
+                        &values[(i + 1) * m..(i + 2) * m],
+                    );
+                    fd::box_residual(model, xs[0], xs[1], ya, yb, p, &mut scratch, r);
+                }
+            }
             Self::Collocation => {
-                collocation::lobatto_residual(model, xa, xb, ya, yb, p, scratch, out)
+                let mut f = vec![zero; x.len() * m];
+                for (i, (&xi, fi)) in x.iter().zip(f.chunks_exact_mut(m)).enumerate() {
+                    model.rhs(xi, &values[i * m..(i + 1) * m], p, fi);
+                }
+                for (i, (xs, r)) in x.windows(2).zip(out.chunks_exact_mut(m)).enumerate() {
+                    let ends = (&values[i * m..(i + 2) * m], &f[i * m..(i + 2) * m]);
+                    collocation::lobatto_residual(model, (xs[0], xs[1]), ends, p, &mut scratch, r);
+                }
             }
         }
     }
