@@ -43,7 +43,7 @@ pub struct Jkr {
 impl Jkr {
     /// `R̄(s)` and `dR̄/ds` for contact radius `a`.
     fn radius<D: Scalar>(&self, s: f64, a: D) -> (D, D) {
-        let log_ratio = (a.recip() * self.rf_bar).ln();
+        let log_ratio = -(a * self.rf_bar.recip()).ln();
         let r = a * (log_ratio * s).exp();
         (r, r * log_ratio)
     }
@@ -73,8 +73,12 @@ impl Model for Jkr {
     fn rhs<D: Scalar>(&self, s: f64, y: &[D], p: &[D], dy: &mut [D]) {
         let (r, dr) = self.radius(s, p[0]);
         let (dw, phi, dphi) = (y[1], y[2], y[3]);
-        let d2w = -(r * self.pressure) / phi - dw * dphi / phi;
-        let d2phi = -dphi / r + phi / (r * r) - dw * dw / (r * (2.0 * self.rs_bar * self.rs_bar));
+        // One reciprocal each of Φ̄ and R̄ instead of five divisions (each a
+        // division of every dual component in the Jacobian).
+        let (inv_phi, inv_r) = (phi.recip(), r.recip());
+        let d2w = -(r * self.pressure + dw * dphi) * inv_phi;
+        let curvature = dw * dw * (0.5 / (self.rs_bar * self.rs_bar));
+        let d2phi = ((phi * inv_r - dphi) - curvature) * inv_r;
         dy[0] = dw * dr;
         dy[1] = d2w * dr;
         dy[2] = dphi * dr;

@@ -42,7 +42,8 @@ where
         dy[1] = d2w;
         dy[3] = -c * d2w * d2w / 8.0;
     } else {
-        dy[1] = -dw / r - dn * dw / n - q / n;
+        // One reciprocal of N instead of two divisions by it.
+        dy[1] = -(dw / r) - (dn * dw + q) * n.recip();
         dy[3] = -dn * 3.0 / r - c * dw * dw / (r * r * 2.0);
     }
 }
