@@ -8,6 +8,7 @@ use crate::scalar::Scalar;
 /// `(y_b − y_a)/h − (f_a + 4 f_m + f_b)/6` with the Hermite midpoint
 /// `y_m = (y_a + y_b)/2 + h (f_a − f_b)/8`, from the interval `(x_a, x_b)`,
 /// its end values `ends = ([y_a, y_b], [f_a, f_b])` and `2m` of scratch.
+#[inline]
 pub(super) fn lobatto_residual<M: Model, D: Scalar>(
     model: &M,
     (xa, xb): (f64, f64),

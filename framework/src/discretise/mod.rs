@@ -155,6 +155,7 @@ impl Scheme {
     /// two intervals that share it) and once per midpoint: `2N + 1`
     /// evaluations of `f` instead of `3N`. The box scheme needs only the
     /// midpoints.
+    #[inline]
     pub(crate) fn interval_residuals<M: Model, D: Scalar>(
         self,
         model: &M,
