@@ -4,7 +4,7 @@
 
 use tabor_framework::prelude::*;
 use tabor_framework::testing::check_jacobian;
-use tabor_models::micro::{param, Geometry, MicroProblem, SPLIT_LAMBDA};
+use tabor_models::micro::{param, Geometry, MicroProblem, FULL_SPLIT_LAMBDA, SPLIT_LAMBDA};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::{Lj39, Morse};
 
@@ -73,6 +73,10 @@ fn five_parameter_and_rescaled_forms_give_the_same_force() {
         nu: 0.165,
     };
     let rescaled = MicroProblem::rescaled(Lj39, &d, 0.1, Scheme::Collocation).unwrap();
+    // On the disc, whose attached states exist at any Δ (the split layout
+    // needs the flat start to reach the cut gap, Δ < 1.2).
+    let five = five.with_geometry(Geometry::Disc, 0.1).unwrap();
+    let rescaled = rescaled.with_geometry(Geometry::Disc, 0.1).unwrap();
     for delta in [0.9, 1.4] {
         let f5 = five.attached(delta).unwrap().output("force").unwrap();
         let fr = rescaled.attached(delta).unwrap().output("force").unwrap();
@@ -132,9 +136,10 @@ fn jacobian_matches_finite_differences_for_every_law() {
             0.05 * r,
         ]
     };
-    let err = jacobian_error(Lj39, 2.0, 1.0, state, &[1.3]);
+    // λ_E = 0.05: below SPLIT_LAMBDA, so on the disc.
+    let err = jacobian_error(Lj39, 0.05, 1.0, state, &[1.3]);
     assert!(err < 1e-6, "{err:e}");
-    let err = jacobian_error(Morse::new(0.7).unwrap(), 2.0, 1.0, state, &[1.3]);
+    let err = jacobian_error(Morse::new(0.7).unwrap(), 0.05, 1.0, state, &[1.3]);
     assert!(err < 1e-6, "{err:e}");
     let _ = param::DELTA;
 }
@@ -170,7 +175,7 @@ fn split_and_disc_geometries_agree_at_lambda_e_10() {
     // target of the issue.
     let split = MicroProblem::rescaled(
         Lj39,
-        &dimensionless(SPLIT_LAMBDA, 100.0),
+        &dimensionless(FULL_SPLIT_LAMBDA, 100.0),
         0.05,
         Scheme::Collocation,
     )
@@ -192,6 +197,35 @@ fn split_and_disc_geometries_agree_at_lambda_e_10() {
     // Its contact radius at pull-off is the cut, where G = 3^(1/6).
     let a = fs.solution.parameter("contact").unwrap();
     assert!(a > 1.0 && a < 10.0, "a = {a}");
+}
+
+#[test]
+fn split_and_disc_geometries_agree_in_the_transition() {
+    // From SPLIT_LAMBDA on, unpressurised pull-offs use the split geometry:
+    // it must give the disc's F_c to the 1e-6 target (both are converged to
+    // a few 1e-8 at the default spacing).
+    for lambda_e in [SPLIT_LAMBDA, 1.0] {
+        let split = MicroProblem::rescaled(
+            Lj39,
+            &dimensionless(lambda_e, 100.0),
+            0.05,
+            Scheme::Collocation,
+        )
+        .unwrap();
+        assert_eq!(split.geometry(), Geometry::Split);
+        let disc = split.with_geometry(Geometry::Disc, 0.05).unwrap();
+        let (fs, fd) = (
+            split.pull_off(&mut ()).unwrap(),
+            disc.pull_off(&mut ()).unwrap(),
+        );
+        eprintln!(
+            "lambda_E = {lambda_e}: split {:.10} ± {:.1e}, disc {:.10} ± {:.1e}",
+            fs.f_c, fs.f_c_error, fd.f_c, fd.f_c_error
+        );
+        assert!((fs.f_c - fd.f_c).abs() < 1e-6 * fd.f_c);
+        assert!((fs.h_c - fd.h_c).abs() < 1e-3 * fd.h_c);
+        assert!(fs.f_c_error < 1e-6 * fs.f_c && fd.f_c_error < 1e-6 * fd.f_c);
+    }
 }
 
 #[test]

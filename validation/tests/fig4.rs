@@ -62,6 +62,8 @@ fn fig4b_jump_out_lambda_e_0_1() {
         .find(|&k| f[k] < f[k - 1] - 0.1)
         .expect("authors' jump-out");
     let retraction = problem(0.1, 100.0)
+        .for_whole_branch(0.05)
+        .unwrap()
         .retraction(Some(9.5), true, &mut ())
         .unwrap();
     let fold = retraction
@@ -125,13 +127,14 @@ fn sweep_against_fig4a(exponents: &[f64]) -> Vec<tabor_models::micro::SweepPoint
 
 #[test]
 fn fig4a_sweep_by_warm_started_fold_solves() {
-    let points = sweep_against_fig4a(&[-2.0, -1.5, -1.0, -0.5, 0.0]);
+    // Below SPLIT_LAMBDA: the disc.
+    let points = sweep_against_fig4a(&[-3.0, -2.5, -2.0, -1.5]);
     assert!(
         points[1..].iter().all(|p| p.warm),
         "every point after the first is warm-started"
     );
     // A warm-started fold is the same discrete fold as a cold one.
-    let cold = problem(0.1, 100.0).pull_off(&mut ()).unwrap().f_c;
+    let cold = problem(0.01, 100.0).pull_off(&mut ()).unwrap().f_c;
     assert!(
         (points[2].pull_off.f_c - cold).abs() < 1e-9,
         "{} vs {cold}",
@@ -140,8 +143,9 @@ fn fig4a_sweep_by_warm_started_fold_solves() {
 }
 
 #[test]
-fn fig4a_large_lambda_e_sweep_on_the_split_geometry() {
-    let points = sweep_against_fig4a(&[1.0, 1.2, 1.4, 1.6, 1.8, 2.0]);
+fn fig4a_sweep_on_the_split_geometry() {
+    let exponents: Vec<f64> = (0..=15).map(|k| -1.0 + 0.2 * k as f64).collect();
+    let points = sweep_against_fig4a(&exponents);
     assert!(points[1..].iter().all(|p| p.warm));
 }
 

@@ -12,6 +12,8 @@ mod sweep;
 
 pub use mesh::{micro_mesh, DEFAULT_SPACING};
 pub use model::{param, Geometry, Micro};
-pub use pulloff::{MicroProblem, PullOff, PullOffKind, Retraction, SPLIT_LAMBDA};
+pub use pulloff::{
+    MicroProblem, PullOff, PullOffKind, Retraction, FULL_SPLIT_LAMBDA, SPLIT_LAMBDA,
+};
 pub use start::solve_from_flat;
 pub use sweep::{sweep, SweepPoint};

@@ -27,10 +27,21 @@ use crate::traction::TractionLaw;
 /// Displacement below contact at which retraction starts (`H = −0.2`).
 pub const START_OFFSET: f64 = 0.8;
 
-/// Combined λ from which the contact line is tracked by the split geometry
-/// (below it the disc's fixed mesh resolves the contact line at the default
-/// spacing; the two agree to 1e-6 in F_c at λ = 10, see the tests).
-pub const SPLIT_LAMBDA: f64 = 10.0;
+/// Combined λ from which the contact line of an unpressurised membrane is
+/// tracked by the split geometry. Below it (the Bradley-like regime) the
+/// disc's fixed mesh serves. From it on the two agree in F_c within their
+/// error estimates (a few 1e-8 at λ_E = 0.1 … 10, see the tests), and the
+/// split geometry, which never crosses a node, takes a half to a quarter of
+/// the time.
+pub const SPLIT_LAMBDA: f64 = 0.1;
+
+/// Combined λ from which every run uses the split geometry. Below it two
+/// kinds stay on the disc: membranes under pressure, whose bulge can be far
+/// more curved than the sphere (the split start then fails, e.g. at
+/// λ_E = 1000, λ_p = 1), and whole branches
+/// ([`MicroProblem::for_whole_branch`]), since the split geometry ends
+/// where the contact closes while the disc goes on along the detached branch.
+pub const FULL_SPLIT_LAMBDA: f64 = 10.0;
 
 /// Smallest contact radius the split geometry follows.
 const MIN_CONTACT: f64 = 0.05;
@@ -173,7 +184,12 @@ impl<L: TractionLaw> MicroProblem<L> {
         spacing: f64,
         scheme: Scheme,
     ) -> Result<Self, ModelError> {
-        let geometry = if lambda >= SPLIT_LAMBDA {
+        let split_from = if start[param::PRESSURE] == 0.0 {
+            SPLIT_LAMBDA
+        } else {
+            FULL_SPLIT_LAMBDA
+        };
+        let geometry = if lambda >= split_from {
             Geometry::Split
         } else {
             Geometry::Disc
@@ -214,8 +230,7 @@ impl<L: TractionLaw> MicroProblem<L> {
     }
 
     /// The same problem in another [`Geometry`] with fine spacing `spacing`
-    /// (the default choice is the disc below λ = [`SPLIT_LAMBDA`], the split
-    /// geometry from there on).
+    /// (the default choice: see [`SPLIT_LAMBDA`] and [`FULL_SPLIT_LAMBDA`]).
     ///
     /// # Errors
     /// [`ModelError::Parameter`] for a bad spacing.
@@ -227,6 +242,20 @@ impl<L: TractionLaw> MicroProblem<L> {
             .start
             .copy_from_slice(&self.problem.parameter_values()[..8]);
         Self::assemble(model, self.lambda, spacing, self.problem.scheme)
+    }
+
+    /// This problem laid out to follow a whole branch past pull-off (fine
+    /// spacing `spacing` if the layout changes): the disc below
+    /// λ = [`FULL_SPLIT_LAMBDA`], else as it is.
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for a bad spacing.
+    pub fn for_whole_branch(&self, spacing: f64) -> Result<Self, ModelError> {
+        if self.geometry() == Geometry::Split && self.lambda < FULL_SPLIT_LAMBDA {
+            self.with_geometry(Geometry::Disc, spacing)
+        } else {
+            Ok(self.clone())
+        }
     }
 
     /// The layout in use.

@@ -41,6 +41,7 @@ pub fn sweep<L: TractionLaw>(
     mut on_point: impl FnMut(&SweepPoint) -> bool,
 ) -> Result<Vec<SweepPoint>, ModelError> {
     let mut points: Vec<SweepPoint> = Vec::with_capacity(inputs.len());
+    let mut pieces = Pieces::default();
     for input in inputs {
         let problem = MicroProblem::rescaled(law.clone(), input, spacing, scheme)?;
         let warm = points
@@ -49,22 +50,26 @@ pub fn sweep<L: TractionLaw>(
             .filter(|last| last.pull_off.geometry == problem.geometry())
             .and_then(|last| {
                 let kind = last.pull_off.kind;
-                let fold = warm_fold(
+                let (fold, deepest) = warm_fold(
                     law,
                     &last.input,
                     input,
                     (kind, &last.pull_off.located),
                     spacing,
                     scheme,
-                    0,
+                    (0, pieces.level),
                 )
                 .ok()?;
+                pieces.after(deepest);
                 let w_c = problem.bulge_height().ok()?;
                 problem.finish_pull_off(fold, kind, w_c, 0).ok()
             });
         let (pull_off, warm) = match warm {
             Some(p) => (p, true),
-            None => (problem.pull_off(&mut ())?, false),
+            None => {
+                pieces = Pieces::default();
+                (problem.pull_off(&mut ())?, false)
+            }
         };
         let point = SweepPoint {
             input: *input,
@@ -84,8 +89,46 @@ pub fn sweep<L: TractionLaw>(
 /// Halvings of the parameter step allowed when a warm start fails.
 const MAX_HALVINGS: usize = 4;
 
+/// Successive points solved cleanly at a level before the next tries one
+/// level coarser.
+const CLEAN_BEFORE_COARSER: usize = 2;
+
+/// Sub-step control carried from point to point, as step-size control in a
+/// continuation: where the fold moves fast (near the end of the disc
+/// range), the step between sweep points is cut into `2^level` pieces from
+/// the start, instead of failing at the full step and at each coarser
+/// halving again for every point.
+#[derive(Clone, Copy, Debug, Default)]
+struct Pieces {
+    level: usize,
+    clean: usize,
+}
+
+impl Pieces {
+    /// Update after a point whose finest piece was at level `deepest`.
+    fn after(&mut self, deepest: usize) {
+        if deepest > self.level {
+            *self = Self {
+                level: deepest,
+                clean: 0,
+            };
+        } else {
+            self.clean += 1;
+            if self.clean >= CLEAN_BEFORE_COARSER {
+                *self = Self {
+                    level: self.level.saturating_sub(1),
+                    clean: 0,
+                };
+            }
+        }
+    }
+}
+
 /// The located fold (base mesh) at `to`, warm-started from `located` at
-/// `from`; if Newton fails, the step is split at its geometric midpoint.
+/// `from`, with the level of the finest piece used. The step is cut into
+/// `2^skip` geometric pieces from the start, and a piece whose Newton fails
+/// is split at its geometric midpoint, down to `MAX_HALVINGS` levels
+/// (`depth` counts the levels so far).
 fn warm_fold<L: TractionLaw>(
     law: &L,
     from: &Dimensionless,
@@ -93,24 +136,27 @@ fn warm_fold<L: TractionLaw>(
     (kind, located): (PullOffKind, &LocatedFold),
     spacing: f64,
     scheme: Scheme,
-    depth: usize,
-) -> Result<LocatedFold, ModelError> {
-    let problem = MicroProblem::rescaled(law.clone(), to, spacing, scheme)?;
-    let mut start = located.clone();
-    let values = problem.problem.parameter_values();
-    for i in [param::ADHESION, param::PRETENSION, param::PRESSURE] {
-        start.solution.params[i] = values[i];
-        start.extended.params[i] = values[i];
-    }
-    match MicroProblem::relocate(&problem.problem, kind, &start, &problem.newton) {
-        Ok(fold) => Ok(fold),
-        Err(e) if depth >= MAX_HALVINGS => Err(e.into()),
-        Err(_) => {
-            let mid = midpoint(from, to);
-            let half = warm_fold(law, from, &mid, (kind, located), spacing, scheme, depth + 1)?;
-            warm_fold(law, &mid, to, (kind, &half), spacing, scheme, depth + 1)
+    (depth, skip): (usize, usize),
+) -> Result<(LocatedFold, usize), ModelError> {
+    if skip == 0 || depth >= MAX_HALVINGS {
+        let problem = MicroProblem::rescaled(law.clone(), to, spacing, scheme)?;
+        let mut start = located.clone();
+        let values = problem.problem.parameter_values();
+        for i in [param::ADHESION, param::PRETENSION, param::PRESSURE] {
+            start.solution.params[i] = values[i];
+            start.extended.params[i] = values[i];
+        }
+        match MicroProblem::relocate(&problem.problem, kind, &start, &problem.newton) {
+            Ok(fold) => return Ok((fold, depth)),
+            Err(e) if depth >= MAX_HALVINGS => return Err(e.into()),
+            Err(_) => {}
         }
     }
+    let mid = midpoint(from, to);
+    let next = (depth + 1, skip.saturating_sub(1));
+    let (half, first) = warm_fold(law, from, &mid, (kind, located), spacing, scheme, next)?;
+    let (fold, second) = warm_fold(law, &mid, to, (kind, &half), spacing, scheme, next)?;
+    Ok((fold, first.max(second)))
 }
 
 /// Geometric midpoint of two inputs (infinite sub-parameters stay infinite).

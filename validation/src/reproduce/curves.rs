@@ -107,7 +107,8 @@ pub fn micro_curve(file: &str, input: &Dimensionless) -> Result<MicroCurve, JobE
         Ok(f) => f,
         Err(_) => col(&table, file, "F")?,
     };
-    let problem = MicroProblem::rescaled(Lj39, input, DEFAULT_SPACING, Scheme::Collocation)?;
+    let problem = MicroProblem::rescaled(Lj39, input, DEFAULT_SPACING, Scheme::Collocation)?
+        .for_whole_branch(DEFAULT_SPACING)?;
     let h_max = h.last().copied().unwrap_or(10.0);
     let branch = problem
         .retraction(Some(h_max + 1.0), false, &mut ())?
