@@ -4,7 +4,9 @@
 
 use tabor_framework::prelude::*;
 use tabor_framework::testing::check_jacobian;
-use tabor_models::micro::{param, Geometry, MicroProblem, FULL_SPLIT_LAMBDA, SPLIT_LAMBDA};
+use tabor_models::micro::{
+    param, Geometry, MicroProblem, PullOff, FULL_SPLIT_LAMBDA, SPLIT_LAMBDA,
+};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::{Lj39, Morse};
 
@@ -167,31 +169,37 @@ fn split_geometry_jacobian_matches_finite_differences() {
     assert!(err < 1e-6, "{err:e}");
 }
 
-#[test]
-fn split_and_disc_geometries_agree_at_lambda_e_10() {
-    // Two discretisations of the same membrane: the disc's fixed mesh (here
-    // at half the default spacing) and the split geometry that follows the
-    // contact line. Both converge like h⁴; they must agree to the 1e-6
-    // target of the issue.
+/// Pull-offs at λ_E (𝓡_f = 100) on the default split geometry and on the
+/// disc with fine spacing `disc_spacing`: two discretisations of the same
+/// membrane, both converging like h⁴.
+fn split_and_disc(lambda_e: f64, disc_spacing: f64) -> (PullOff, PullOff) {
     let split = MicroProblem::rescaled(
         Lj39,
-        &dimensionless(FULL_SPLIT_LAMBDA, 100.0),
+        &dimensionless(lambda_e, 100.0),
         0.05,
         Scheme::Collocation,
     )
     .unwrap();
     assert_eq!(split.geometry(), Geometry::Split);
-    let disc = split.with_geometry(Geometry::Disc, 0.025).unwrap();
+    let disc = split.with_geometry(Geometry::Disc, disc_spacing).unwrap();
     let (fs, fd) = (
         split.pull_off(&mut ()).unwrap(),
         disc.pull_off(&mut ()).unwrap(),
     );
     eprintln!(
-        "split {:.9} ± {:.1e} ({} nodes), disc {:.9} ± {:.1e} ({} nodes)",
+        "lambda_E = {lambda_e}: split {:.10} ± {:.1e} ({} nodes), disc {:.10} ± {:.1e} ({} nodes)",
         fs.f_c, fs.f_c_error, fs.mesh_points, fd.f_c, fd.f_c_error, fd.mesh_points
     );
+    // They must agree to the 1e-6 target of the issue.
     assert!((fs.f_c - fd.f_c).abs() < 1e-6 * fd.f_c);
     assert!((fs.h_c - fd.h_c).abs() < 1e-3 * fd.h_c);
+    (fs, fd)
+}
+
+#[test]
+fn split_and_disc_geometries_agree_at_lambda_e_10() {
+    // The disc here at half the default spacing.
+    let (fs, fd) = split_and_disc(FULL_SPLIT_LAMBDA, 0.025);
     // The split mesh is far smaller.
     assert!(fs.mesh_points * 4 < fd.mesh_points);
     // Its contact radius at pull-off is the cut, where G = 3^(1/6).
@@ -201,29 +209,10 @@ fn split_and_disc_geometries_agree_at_lambda_e_10() {
 
 #[test]
 fn split_and_disc_geometries_agree_in_the_transition() {
-    // From SPLIT_LAMBDA on, unpressurised pull-offs use the split geometry:
-    // it must give the disc's F_c to the 1e-6 target (both are converged to
-    // a few 1e-8 at the default spacing).
+    // From SPLIT_LAMBDA on, unpressurised pull-offs use the split geometry;
+    // both are converged to a few 1e-8 at the default spacing.
     for lambda_e in [SPLIT_LAMBDA, 1.0] {
-        let split = MicroProblem::rescaled(
-            Lj39,
-            &dimensionless(lambda_e, 100.0),
-            0.05,
-            Scheme::Collocation,
-        )
-        .unwrap();
-        assert_eq!(split.geometry(), Geometry::Split);
-        let disc = split.with_geometry(Geometry::Disc, 0.05).unwrap();
-        let (fs, fd) = (
-            split.pull_off(&mut ()).unwrap(),
-            disc.pull_off(&mut ()).unwrap(),
-        );
-        eprintln!(
-            "lambda_E = {lambda_e}: split {:.10} ± {:.1e}, disc {:.10} ± {:.1e}",
-            fs.f_c, fs.f_c_error, fd.f_c, fd.f_c_error
-        );
-        assert!((fs.f_c - fd.f_c).abs() < 1e-6 * fd.f_c);
-        assert!((fs.h_c - fd.h_c).abs() < 1e-3 * fd.h_c);
+        let (fs, fd) = split_and_disc(lambda_e, 0.05);
         assert!(fs.f_c_error < 1e-6 * fs.f_c && fd.f_c_error < 1e-6 * fd.f_c);
     }
 }
