@@ -76,8 +76,8 @@ impl<M: Model> Model for Augmented<M> {
 
     fn rhs<D: Scalar>(&self, x: f64, y: &[D], p: &[D], dy: &mut [D]) {
         let m = self.inner.states();
-        self.inner.rhs(x, &y[..m], p, &mut dy[..m]);
-        self.inner.integrand(x, &y[..m], p, &mut dy[m..]);
+        let (f, q) = dy.split_at_mut(m);
+        self.inner.rhs_and_integrand(x, &y[..m], p, f, q);
     }
 
     fn boundary<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], r: &mut [D]) {

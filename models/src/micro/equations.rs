@@ -22,10 +22,12 @@ where
     delta - w + r * r * 0.5
 }
 
-/// `dy/dR` of `y = (W, W', N, N')` at radius `r`; `centre` selects the
+/// `dy/dR` of `y = (W, W', N, N')` at radius `r`, and the force and
+/// adhesion-energy integrands `q = (2 t(G) R, 2 U(G) R)` per unit radius,
+/// with the traction law evaluated once for both; `centre` selects the
 /// regular limit at `R = 0` (see the module docs of `model`).
 #[inline]
-pub fn membrane<L, D, X>(law: &L, r: X, centre: bool, y: &[D], p: &[D], dy: &mut [D])
+pub fn membrane<L, D, X>(law: &L, r: X, centre: bool, y: &[D], p: &[D], dy: &mut [D], q: &mut [D])
 where
     L: TractionLaw,
     D: Scalar + Add<X, Output = D> + Mul<X, Output = D> + Div<X, Output = D>,
@@ -33,30 +35,20 @@ where
 {
     let (w, dw, n, dn) = (y[0], y[1], y[2], y[3]);
     let g = gap(r, w, p[param::DELTA]);
-    let q = p[param::PRESSURE] + p[param::ADHESION] * law.traction(g);
+    let t = law.traction(g);
+    let load = p[param::PRESSURE] + p[param::ADHESION] * t;
     let c = p[param::COMPATIBILITY];
     dy[0] = dw;
     dy[2] = dn;
     if centre {
-        let d2w = -q / (n * 2.0);
+        let d2w = -load / (n * 2.0);
         dy[1] = d2w;
         dy[3] = -c * d2w * d2w / 8.0;
     } else {
         // One reciprocal of N instead of two divisions by it.
-        dy[1] = -(dw / r) - (dn * dw + q) * n.recip();
+        dy[1] = -(dw / r) - (dn * dw + load) * n.recip();
         dy[3] = -dn * 3.0 / r - c * dw * dw / (r * r * 2.0);
     }
-}
-
-/// The force and adhesion-energy integrands `2 t(G) R`, `2 U(G) R` per unit radius.
-#[inline]
-pub fn integrands<L, D, X>(law: &L, r: X, y: &[D], p: &[D], q: &mut [D])
-where
-    L: TractionLaw,
-    D: Scalar + Add<X, Output = D> + Mul<X, Output = D>,
-    X: Copy + Mul<Output = X> + Mul<f64, Output = X>,
-{
-    let g = gap(r, y[0], p[param::DELTA]);
-    q[0] = law.traction(g) * (r * 2.0);
+    q[0] = t * (r * 2.0);
     q[1] = law.potential(g) * (r * 2.0);
 }

@@ -28,7 +28,7 @@
 
 use tabor_framework::{Model, Parameter, Scalar};
 
-use super::equations::{integrands, membrane};
+use super::equations::membrane;
 use super::split;
 use crate::traction::TractionLaw;
 
@@ -136,16 +136,28 @@ impl<L: TractionLaw> Model for Micro<L> {
     }
 
     fn rhs<D: Scalar>(&self, x: f64, y: &[D], p: &[D], dy: &mut [D]) {
+        let mut q = [D::from(0.0); 2];
+        self.rhs_and_integrand(x, y, p, dy, &mut q);
+    }
+
+    /// Both sides of the split geometry are mapped onto `[0, 1]`: their
+    /// derivatives scale with `dR/dξ`, and the force integrand is the inner
+    /// side's minus the outer's (the outer one runs from the clamp inwards).
+    fn rhs_and_integrand<D: Scalar>(&self, x: f64, y: &[D], p: &[D], dy: &mut [D], q: &mut [D]) {
         match self.geometry {
-            Geometry::Disc => membrane(&self.law, x, x == 0.0, y, p, dy),
+            Geometry::Disc => membrane(&self.law, x, x == 0.0, y, p, dy, q),
             Geometry::Split => {
                 let a = p[param::CONTACT];
+                let (mut qi, mut qo) = ([D::from(0.0); 2], [D::from(0.0); 2]);
                 let (r, dr) = split::inner(x, a);
-                membrane(&self.law, r, x == 0.0, &y[..4], p, &mut dy[..4]);
+                membrane(&self.law, r, x == 0.0, &y[..4], p, &mut dy[..4], &mut qi);
                 let (r, dr_out) = split::outer(x, a, self.rf);
-                membrane(&self.law, r, false, &y[4..], p, &mut dy[4..]);
+                membrane(&self.law, r, false, &y[4..], p, &mut dy[4..], &mut qo);
                 dy[..4].iter_mut().for_each(|d| *d *= dr);
                 dy[4..].iter_mut().for_each(|d| *d *= dr_out);
+                for j in 0..2 {
+                    q[j] = qi[j] * dr - qo[j] * dr_out;
+                }
             }
         }
     }
@@ -185,20 +197,8 @@ impl<L: TractionLaw> Model for Micro<L> {
     }
 
     fn integrand<D: Scalar>(&self, x: f64, y: &[D], p: &[D], q: &mut [D]) {
-        match self.geometry {
-            Geometry::Disc => integrands(&self.law, x, y, p, q),
-            Geometry::Split => {
-                let a = p[param::CONTACT];
-                let (mut qi, mut qo) = ([D::from(0.0); 2], [D::from(0.0); 2]);
-                let (r, dr) = split::inner(x, a);
-                integrands(&self.law, r, &y[..4], p, &mut qi);
-                let (r, dr_out) = split::outer(x, a, self.rf);
-                integrands(&self.law, r, &y[4..], p, &mut qo);
-                for j in 0..2 {
-                    q[j] = qi[j] * dr - qo[j] * dr_out;
-                }
-            }
-        }
+        let mut dy = vec![D::from(0.0); self.states()];
+        self.rhs_and_integrand(x, y, p, &mut dy, q);
     }
 
     fn outputs(&self) -> Vec<String> {
