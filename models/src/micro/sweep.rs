@@ -94,8 +94,9 @@ const MAX_HALVINGS: usize = 4;
 const CLEAN_BEFORE_COARSER: usize = 2;
 
 /// Sub-step control carried from point to point, as step-size control in a
-/// continuation: where the fold moves fast (near the end of the disc
-/// range), the step between sweep points is cut into `2^level` pieces from
+/// continuation: where the fold moves fast between sweep points (λ of a
+/// few to tens on the disc, tens to hundreds on the split geometry), the
+/// step between sweep points is cut into `2^level` pieces from
 /// the start, instead of failing at the full step and at each coarser
 /// halving again for every point.
 #[derive(Clone, Copy, Debug, Default)]
