@@ -57,8 +57,8 @@ pub const MACRO_TOL: f64 = 1e-4;
 pub struct MicroCurve {
     /// Reference file.
     pub file: String,
-    /// λ_E and λ_T of the run.
-    pub lambdas: (f64, f64),
+    /// The run's inputs.
+    pub input: Dimensionless,
     /// Our branch.
     pub ours: Vec<(f64, f64, bool)>,
     /// Their retraction up to the end of the file.
@@ -128,7 +128,7 @@ pub fn micro_curve(file: &str, input: &Dimensionless) -> Result<MicroCurve, JobE
     let deviation = window_deviation(attached, &theirs[..peak], h_peak);
     Ok(MicroCurve {
         file: file.to_string(),
-        lambdas: (input.lambda_e, input.lambda_t),
+        input: *input,
         ours,
         theirs,
         deviation,
@@ -153,7 +153,7 @@ fn window_deviation(
 impl MicroCurve {
     /// Whether `other` is a reference file of the same run.
     pub fn same_run(&self, other: &MicroCurve) -> bool {
-        self.file != other.file && self.lambdas == other.lambdas
+        self.file != other.file && self.input == other.input
     }
 
     /// Largest deviation between the authors' attached curve in this file
@@ -222,7 +222,7 @@ impl MicroCurve {
         }
         let label = format!(
             "lambda_E = {}, lambda_T = {}",
-            self.lambdas.0, self.lambdas.1
+            self.input.lambda_e, self.input.lambda_t
         );
         let pick = |want: bool| {
             runs.iter()
@@ -388,7 +388,7 @@ mod tests {
     use super::*;
 
     /// A curve F = 1 + H/10 + `offset` on H ∈ [0, 5] (step 0.01) that then
-    /// drops, as a reference file of run `lambdas`; ours is `mine`.
+    /// drops, as a reference file of the run λ_E = 1000, λ_T = 1; ours is `mine`.
     fn curve(file: &str, offset: f64, mine: f64) -> MicroCurve {
         let theirs: Vec<(f64, f64)> = (0..=600)
             .map(|k| k as f64 * 0.01)
@@ -411,7 +411,7 @@ mod tests {
         let deviation = window_deviation(ours.iter().map(|p| (p.0, p.1)), &theirs[..attached], 5.0);
         MicroCurve {
             file: file.into(),
-            lambdas: (1000.0, 1.0),
+            input: crate::reproduce::fh_input(1000.0, 1.0),
             ours,
             theirs,
             deviation,
