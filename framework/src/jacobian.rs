@@ -205,7 +205,9 @@ impl<M: Model> Assembly<'_, M> {
         // direction `t` is column `t` (a state) or `m + t − read` (a parameter)
         // of the local derivative `[∂f/∂y | ∂f/∂p]`, whose other columns stay zero.
         let directions = read + k;
-        let column = |t: usize| if t < read { t } else { m + t - read };
+        let columns: Vec<usize> = (0..directions)
+            .map(|t| if t < read { t } else { m + t - read })
+            .collect();
         let n = self.mesh.intervals();
         let x = self.mesh.nodes();
         let zero = DualSVec64::<N>::from(0.0);
@@ -213,27 +215,23 @@ impl<M: Model> Assembly<'_, M> {
         let mut y = vec![zero; m];
         let mut f = vec![zero; m];
         let pbase = (n + 1) * m;
+        let units = Units::<N>::new();
         // f and [∂f/∂y | ∂f/∂p] at (x, state), directions `lo..lo+N`.
         let mut derivatives = |xv: f64, state: &[f64], value: &mut [f64], d: &mut [f64]| {
             for lo in (0..directions).step_by(N) {
-                for j in 0..m {
-                    y[j] = if j < read {
-                        seed::<N>(state[j], j, lo)
-                    } else {
-                        state[j].into()
-                    };
+                for (j, (yj, &v)) in y.iter_mut().zip(state).enumerate() {
+                    units.seed(yj, v, if j < read { j } else { usize::MAX }, lo);
                 }
                 for (s, &idx) in self.active.iter().enumerate() {
-                    p[idx] = seed::<N>(u[pbase + s], read + s, lo);
+                    units.seed(&mut p[idx], u[pbase + s], read + s, lo);
                 }
                 self.model.rhs(xv, &y, &p, &mut f);
-                for r in 0..m {
-                    value[r] = f[r].re;
-                    let row = &mut d[r * wd..(r + 1) * wd];
-                    let hi = (lo + N).min(directions);
-                    match &f[r].eps.0 {
-                        Some(v) => (lo..hi).for_each(|t| row[column(t)] = v[t - lo]),
-                        None => (lo..hi).for_each(|t| row[column(t)] = 0.0),
+                let targets = &columns[lo..(lo + N).min(directions)];
+                for ((fr, row), out) in f.iter().zip(d.chunks_exact_mut(wd)).zip(&mut *value) {
+                    *out = fr.re;
+                    match &fr.eps.0 {
+                        Some(v) => targets.iter().zip(v.iter()).for_each(|(&c, &e)| row[c] = e),
+                        None => targets.iter().for_each(|&c| row[c] = 0.0),
                     }
                 }
             }
@@ -252,7 +250,6 @@ impl<M: Model> Assembly<'_, M> {
         let mut ym = vec![0.0; m];
         let mut fm = vec![0.0; m];
         let mut dm = vec![0.0; m * wd];
-        let mut scratch = vec![0.0; m * w];
         for i in 0..n {
             let h = x[i + 1] - x[i];
             let (fa, fb) = (
@@ -277,7 +274,6 @@ impl<M: Model> Assembly<'_, M> {
                 &dm,
                 m,
                 k,
-                &mut scratch,
                 &mut jac.blocks[i * m * w..(i + 1) * m * w],
             );
         }
@@ -338,6 +334,35 @@ impl<M: Model> Assembly<'_, M> {
             &p,
             &mut r[n * m..n * m + nb],
         );
+    }
+}
+
+/// The `N` unit seeds, built once per assembly: writing a seeded state in
+/// place from them (rather than building a fresh dual and moving it) avoids
+/// a store-forwarding stall per seed that cost a quarter of the assembly.
+struct Units<const N: usize>(Vec<DualSVec64<N>>);
+
+impl<const N: usize> Units<N> {
+    fn new() -> Self {
+        Self(
+            (0..N)
+                .map(|t| DualSVec64::from_re(0.0).derivative(t))
+                .collect(),
+        )
+    }
+
+    /// `*out = value`, seeded in direction `local − lo` if that is one of the `N`.
+    #[inline]
+    fn seed(&self, out: &mut DualSVec64<N>, value: f64, local: usize, lo: usize) {
+        if local >= lo && local < lo + N {
+            match (&mut out.eps.0, &self.0[local - lo].eps.0) {
+                (Some(v), Some(unit)) => v.copy_from(unit),
+                _ => out.eps.clone_from(&self.0[local - lo].eps),
+            }
+        } else {
+            out.eps.0 = None;
+        }
+        out.re = value;
     }
 }
 

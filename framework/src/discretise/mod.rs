@@ -71,8 +71,7 @@ impl Scheme {
     /// ends and midpoint — the chain rule through the scheme's own formula
     /// (as scipy's `construct_global_jac`); the model derivatives themselves
     /// come from dual numbers. `da = [∂f/∂y | ∂f/∂p]` at `a` (`m × (m + k)`
-    /// row-major), likewise `db`, `dm` at the midpoint; `scratch` holds
-    /// `m (2m + k)` values.
+    /// row-major), likewise `db`, `dm` at the midpoint.
     ///
     /// With `F = ∂f/∂y`, `P = ∂f/∂p`, `c = h/8` and the weights `w_a, w_m`
     /// of the ends and the midpoint (`0, 1` for the box scheme):
@@ -83,8 +82,8 @@ impl Scheme {
     /// ∂r/∂p   = −w_a (P_a + P_b) − w_m (P_m + c F_m (P_a − P_b))
     /// ```
     ///
-    /// The product `F_m [F_a, −F_b, P_a − P_b]` is done as `m²` contiguous
-    /// row updates of length `2m + k` (it vanishes for the box scheme).
+    /// The product `F_m [F_a, −F_b, P_a − P_b]` is added row by row, skipping
+    /// the structural zeros of `F_m` (it vanishes for the box scheme).
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn interval_jacobian(
         self,
@@ -94,7 +93,32 @@ impl Scheme {
         dm: &[f64],
         m: usize,
         k: usize,
-        scratch: &mut [f64],
+        block: &mut [f64],
+    ) {
+        // A constant `m` lets the compiler unroll the short loops of the
+        // kernel: the common sizes get their own copy.
+        match m {
+            1 => self.interval_kernel(h, da, db, dm, 1, k, block),
+            2 => self.interval_kernel(h, da, db, dm, 2, k, block),
+            3 => self.interval_kernel(h, da, db, dm, 3, k, block),
+            4 => self.interval_kernel(h, da, db, dm, 4, k, block),
+            5 => self.interval_kernel(h, da, db, dm, 5, k, block),
+            6 => self.interval_kernel(h, da, db, dm, 6, k, block),
+            8 => self.interval_kernel(h, da, db, dm, 8, k, block),
+            _ => self.interval_kernel(h, da, db, dm, m, k, block),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn interval_kernel(
+        self,
+        h: f64,
+        da: &[f64],
+        db: &[f64],
+        dm: &[f64],
+        m: usize,
+        k: usize,
         block: &mut [f64],
     ) {
         let wd = m + k;
@@ -103,6 +127,7 @@ impl Scheme {
             Self::FiniteDifference => (0.0, 1.0, 0.0),
             Self::Collocation => (1.0 / 6.0, 4.0 / 6.0, h / 8.0),
         };
+        let (inv_h, scale) = (1.0 / h, -wm * c);
         let rows = da
             .chunks_exact(wd)
             .zip(db.chunks_exact(wd))
@@ -117,33 +142,25 @@ impl Scheme {
             for l in 0..k {
                 params[l] = -wa * (fa[m + l] + fb[m + l]) - wm * fm[m + l];
             }
-            left[r] -= 1.0 / h;
-            right[r] += 1.0 / h;
-        }
-        if c == 0.0 {
-            return;
-        }
-        // scratch row j = [F_a, −F_b, P_a − P_b]_j
-        let product = &mut scratch[..m * w];
-        let rows = da.chunks_exact(wd).zip(db.chunks_exact(wd));
-        for (row, (fa, fb)) in product.chunks_exact_mut(w).zip(rows) {
-            let (left, rest) = row.split_at_mut(m);
-            let (right, params) = rest.split_at_mut(m);
-            left.copy_from_slice(&fa[..m]);
-            right.iter_mut().zip(&fb[..m]).for_each(|(o, v)| *o = -v);
-            for l in 0..k {
-                params[l] = fa[m + l] - fb[m + l];
+            left[r] -= inv_h;
+            right[r] += inv_h;
+            if c == 0.0 {
+                continue;
             }
-        }
-        let scale = -wm * c;
-        for (out, fm) in block.chunks_exact_mut(w).zip(dm.chunks_exact(wd)) {
-            for (row, &coefficient) in product.chunks_exact(w).zip(&fm[..m]) {
+            let sources = da.chunks_exact(wd).zip(db.chunks_exact(wd));
+            for (&coefficient, (ga, gb)) in fm[..m].iter().zip(sources) {
                 // ∂f/∂y is mostly structural zeros (`W' = dW`, unread states).
                 if coefficient == 0.0 {
                     continue;
                 }
                 let a = scale * coefficient;
-                out.iter_mut().zip(row).for_each(|(o, v)| *o += a * v);
+                for q in 0..m {
+                    left[q] += a * ga[q];
+                    right[q] -= a * gb[q];
+                }
+                for l in 0..k {
+                    params[l] += a * (ga[m + l] - gb[m + l]);
+                }
             }
         }
     }

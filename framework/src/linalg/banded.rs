@@ -37,10 +37,34 @@ impl BandedLu {
     /// # Errors
     /// The column whose pivot is zero (or not finite).
     pub fn factor(&mut self) -> Result<(), usize> {
+        let Some(kl) = self.pattern.as_ref().map(|p| p.kl) else {
+            return Ok(());
+        };
+        // A constant lower bandwidth lets the compiler unroll the column
+        // updates, which are that long: the common widths get their own copy.
+        match kl {
+            1 => self.factor_band(1),
+            2 => self.factor_band(2),
+            3 => self.factor_band(3),
+            4 => self.factor_band(4),
+            5 => self.factor_band(5),
+            6 => self.factor_band(6),
+            7 => self.factor_band(7),
+            8 => self.factor_band(8),
+            9 => self.factor_band(9),
+            10 => self.factor_band(10),
+            11 => self.factor_band(11),
+            12 => self.factor_band(12),
+            _ => self.factor_band(kl),
+        }
+    }
+
+    #[inline(always)]
+    fn factor_band(&mut self, kl: usize) -> Result<(), usize> {
         let Some(pattern) = &self.pattern else {
             return Ok(());
         };
-        let (n, kl, ku) = (pattern.n, pattern.kl, pattern.ku);
+        let (n, ku) = (pattern.n, pattern.ku);
         let (ldab, d) = (pattern.ldab(), kl + ku);
         let ab = &mut self.ab;
         self.pivots.clear();
@@ -87,10 +111,17 @@ impl BandedLu {
                 }
                 let value = column[top];
                 if value != 0.0 {
-                    column[top + 1..=top + km]
-                        .iter_mut()
-                        .zip(&multipliers[..km])
-                        .for_each(|(t, l)| *t -= l * value);
+                    let mut update = |km: usize| {
+                        column[top + 1..=top + km]
+                            .iter_mut()
+                            .zip(&multipliers[..km])
+                            .for_each(|(t, l)| *t -= l * value)
+                    };
+                    if km == kl {
+                        update(kl)
+                    } else {
+                        update(km)
+                    }
                 }
             }
         }

@@ -83,8 +83,12 @@ pub(super) struct Pattern {
     pub per_node: usize,
     /// Jacobian row feeding each banded row's right-hand side, or [`ZERO_RHS`].
     pub rhs_row: Vec<usize>,
-    /// Band index of every entry of `jac.blocks` (all of them are used).
-    blocks: Vec<usize>,
+    /// Band index of every entry of interval 0's block of `jac.blocks`; interval
+    /// `i`'s sit `i · block_stride` further on (its rows and columns are
+    /// interval 0's shifted by `i` nodes), so the fill reads no index per entry.
+    block_template: Vec<usize>,
+    /// Band offset from one interval's block to the next.
+    block_stride: usize,
     /// Targets of the entries of `jac.boundary` that are used.
     boundary: Vec<(usize, Target)>,
     /// Targets of the entries of `jac.extra` (all of them are used).
@@ -244,16 +248,23 @@ impl Pattern {
             ku,
             per_node: big_m,
             rhs_row,
-            blocks: vec![0; jac.blocks.len()],
+            block_template: vec![0; m * w],
+            block_stride: 0,
             boundary: Vec::new(),
             extra: vec![(0, 0.0); jac.extra.len()],
             constants: Vec::new(),
         };
         let ldab = pattern.ldab();
+        pattern.block_stride = big_m * ldab;
         for (r, c, source) in entries {
             let at = c * ldab + kl + ku + r - c;
             match source {
-                Source::Block(t) => pattern.blocks[t] = at,
+                Source::Block(t) if t < m * w => pattern.block_template[t] = at,
+                Source::Block(t) => debug_assert_eq!(
+                    at,
+                    pattern.block_template[t % (m * w)] + t / (m * w) * pattern.block_stride,
+                    "interval blocks are translates of the first"
+                ),
                 Source::Boundary(t, factor) => pattern.boundary.push((t, (at, factor))),
                 Source::Extra(t) => pattern.extra[t] = (at, -1.0),
                 Source::Constant(v) => pattern.constants.push((at, v)),
@@ -271,8 +282,12 @@ impl Pattern {
     pub fn fill(&self, jac: &Jacobian, ab: &mut Vec<f64>) {
         ab.clear();
         ab.resize(self.ldab() * self.n, 0.0);
-        for (&at, &v) in self.blocks.iter().zip(&jac.blocks) {
-            ab[at] += v;
+        let block_len = self.block_template.len();
+        for (i, block) in jac.blocks.chunks_exact(block_len).enumerate() {
+            let band = &mut ab[i * self.block_stride..];
+            for (&at, &v) in self.block_template.iter().zip(block) {
+                band[at] += v;
+            }
         }
         for &(t, (at, factor)) in &self.boundary {
             ab[at] += factor * jac.boundary[t];
