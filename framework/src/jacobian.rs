@@ -236,46 +236,29 @@ impl<M: Model> Assembly<'_, M> {
                 }
             }
         };
-        // Node pass: each node's f and derivatives are shared by two intervals.
-        let mut fn_values = vec![0.0; (n + 1) * m];
-        let mut fn_derivs = vec![0.0; (n + 1) * m * wd];
-        for i in 0..=n {
-            derivatives(
-                x[i],
-                &u[i * m..(i + 1) * m],
-                &mut fn_values[i * m..(i + 1) * m],
-                &mut fn_derivs[i * m * wd..(i + 1) * m * wd],
-            );
+        // Each node's f and derivatives serve the two intervals that share
+        // it: the right end of one interval is kept as the left end of the
+        // next (the box scheme reads neither, and they stay zero).
+        let nodes = self.scheme.reads_nodes();
+        let (mut fa, mut fb) = (vec![0.0; m], vec![0.0; m]);
+        let (mut da, mut db) = (vec![0.0; m * wd], vec![0.0; m * wd]);
+        if nodes {
+            derivatives(x[0], &u[..m], &mut fa, &mut da);
         }
         let mut ym = vec![0.0; m];
         let mut fm = vec![0.0; m];
         let mut dm = vec![0.0; m * wd];
-        for i in 0..n {
+        for (i, block) in jac.blocks.chunks_exact_mut(m * w).enumerate() {
             let h = x[i + 1] - x[i];
-            let (fa, fb) = (
-                &fn_values[i * m..(i + 1) * m],
-                &fn_values[(i + 1) * m..(i + 2) * m],
-            );
-            self.scheme.midpoint(
-                h,
-                &u[i * m..(i + 1) * m],
-                &u[(i + 1) * m..(i + 2) * m],
-                fa,
-                fb,
-                &mut ym,
-            );
+            let (ya, yb) = (&u[i * m..(i + 1) * m], &u[(i + 1) * m..(i + 2) * m]);
+            if nodes {
+                derivatives(x[i + 1], yb, &mut fb, &mut db);
+            }
+            self.scheme.midpoint(h, ya, yb, &fa, &fb, &mut ym);
             derivatives(0.5 * (x[i] + x[i + 1]), &ym, &mut fm, &mut dm);
-            let da = &fn_derivs[i * m * wd..(i + 1) * m * wd];
-            let db = &fn_derivs[(i + 1) * m * wd..(i + 2) * m * wd];
-            self.scheme.interval_jacobian(
-                h,
-                da,
-                db,
-                &dm,
-                m,
-                k,
-                &mut jac.blocks[i * m * w..(i + 1) * m * w],
-            );
+            self.scheme.interval_jacobian(h, &da, &db, &dm, m, k, block);
+            std::mem::swap(&mut fa, &mut fb);
+            std::mem::swap(&mut da, &mut db);
         }
         self.boundary_jacobian::<N>(u, jac);
     }

@@ -47,6 +47,12 @@ impl Scheme {
         }
     }
 
+    /// Whether the scheme evaluates `f` at the nodes (collocation) or only
+    /// at the interval midpoints (the box scheme).
+    pub(crate) fn reads_nodes(self) -> bool {
+        self == Self::Collocation
+    }
+
     /// The midpoint state at which `f` is evaluated inside the interval:
     /// `(y_a + y_b)/2`, plus `h (f_a − f_b)/8` for collocation.
     pub(crate) fn midpoint(

@@ -270,6 +270,13 @@ impl Pattern {
                 Source::Constant(v) => pattern.constants.push((at, v)),
             }
         }
+        debug_assert!(
+            pattern
+                .block_template
+                .iter()
+                .all(|&at| at < 2 * pattern.block_stride),
+            "an interval's block lies in the columns of its two nodes"
+        );
         pattern
     }
 
@@ -279,12 +286,19 @@ impl Pattern {
     }
 
     /// Write `jac` into `ab` (band storage of this pattern, zeroed here).
+    ///
+    /// Interval `i`'s block lands in the columns of nodes `i` and `i + 1`
+    /// only, so each node's columns are zeroed just before the first block
+    /// that writes them: one pass over the band, in cache, rather than a
+    /// zeroing pass and a scatter pass.
     pub fn fill(&self, jac: &Jacobian, ab: &mut Vec<f64>) {
-        ab.clear();
+        let stride = self.block_stride;
         ab.resize(self.ldab() * self.n, 0.0);
+        ab[..stride].fill(0.0);
         let block_len = self.block_template.len();
         for (i, block) in jac.blocks.chunks_exact(block_len).enumerate() {
-            let band = &mut ab[i * self.block_stride..];
+            let band = &mut ab[i * stride..(i + 2) * stride];
+            band[stride..].fill(0.0);
             for (&at, &v) in self.block_template.iter().zip(block) {
                 band[at] += v;
             }
