@@ -43,6 +43,7 @@ pub mod problem;
 pub mod scalar;
 #[cfg(feature = "testing")]
 pub mod testing;
+mod unroll;
 
 pub use model::{Model, Parameter};
 pub use scalar::Scalar;

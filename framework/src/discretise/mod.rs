@@ -25,6 +25,7 @@ pub use collocation::residual_estimate;
 
 use crate::model::Model;
 use crate::scalar::Scalar;
+use crate::unroll::with_constant;
 
 /// A discretisation scheme, selectable per solve.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -101,18 +102,10 @@ impl Scheme {
         k: usize,
         block: &mut [f64],
     ) {
-        // A constant `m` lets the compiler unroll the short loops of the
-        // kernel: the common sizes get their own copy.
-        match m {
-            1 => self.interval_kernel(h, da, db, dm, 1, k, block),
-            2 => self.interval_kernel(h, da, db, dm, 2, k, block),
-            3 => self.interval_kernel(h, da, db, dm, 3, k, block),
-            4 => self.interval_kernel(h, da, db, dm, 4, k, block),
-            5 => self.interval_kernel(h, da, db, dm, 5, k, block),
-            6 => self.interval_kernel(h, da, db, dm, 6, k, block),
-            8 => self.interval_kernel(h, da, db, dm, 8, k, block),
-            _ => self.interval_kernel(h, da, db, dm, m, k, block),
-        }
+        // The product's loops are `m` long (see `crate::unroll`).
+        with_constant!(m, [1, 2, 3, 4, 5, 6, 7, 8] => |m| {
+            self.interval_kernel(h, da, db, dm, m, k, block)
+        })
     }
 
     #[allow(clippy::too_many_arguments)]

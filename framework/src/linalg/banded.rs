@@ -6,6 +6,7 @@
 
 use super::embedding::{Pattern, ZERO_RHS};
 use crate::jacobian::Jacobian;
+use crate::unroll::with_constant;
 
 /// A banded matrix factorised in place, and how it embeds the Jacobian.
 #[derive(Clone, Debug, Default)]
@@ -40,23 +41,10 @@ impl BandedLu {
         let Some(kl) = self.pattern.as_ref().map(|p| p.kl) else {
             return Ok(());
         };
-        // A constant lower bandwidth lets the compiler unroll the column
-        // updates, which are that long: the common widths get their own copy.
-        match kl {
-            1 => self.factor_band(1),
-            2 => self.factor_band(2),
-            3 => self.factor_band(3),
-            4 => self.factor_band(4),
-            5 => self.factor_band(5),
-            6 => self.factor_band(6),
-            7 => self.factor_band(7),
-            8 => self.factor_band(8),
-            9 => self.factor_band(9),
-            10 => self.factor_band(10),
-            11 => self.factor_band(11),
-            12 => self.factor_band(12),
-            _ => self.factor_band(kl),
-        }
+        // The column updates are `kl` long (see `crate::unroll`).
+        with_constant!(kl, [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18] => |kl| {
+            self.factor_band(kl)
+        })
     }
 
     #[inline(always)]
