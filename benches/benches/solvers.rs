@@ -52,6 +52,14 @@ fn newton_pieces(c: &mut Criterion) {
         c.bench_with_input(BenchmarkId::new("factor_banded", n), &n, |b, _| {
             b.iter(|| banded.factor(&jac, |_| unreachable_location()).unwrap())
         });
+        banded.factor(&jac, |_| unreachable_location()).unwrap();
+        let mut rhs = r.clone();
+        c.bench_with_input(BenchmarkId::new("solve_banded", n), &n, |b, _| {
+            b.iter(|| {
+                rhs.copy_from_slice(&r);
+                banded.solve(black_box(&mut rhs)).unwrap()
+            })
+        });
         c.bench_with_input(BenchmarkId::new("factor_sparse_faer", n), &n, |b, _| {
             b.iter(|| sparse.factor(&jac, |_| unreachable_location()).unwrap())
         });

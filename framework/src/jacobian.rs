@@ -44,17 +44,29 @@ pub struct Jacobian {
 impl Jacobian {
     /// A zero Jacobian with the given shape.
     pub fn zeros(states: usize, intervals: usize, params: usize, boundary_rows: usize) -> Self {
+        Self::default().reshaped(states, intervals, params, boundary_rows)
+    }
+
+    /// `self` brought to the given shape, keeping its storage; entries are
+    /// left as they were (the assembly overwrites them all) and the extra
+    /// rows are dropped.
+    pub fn reshaped(
+        mut self,
+        states: usize,
+        intervals: usize,
+        params: usize,
+        boundary_rows: usize,
+    ) -> Self {
         let w = 2 * states + params;
-        Self {
-            states,
-            intervals,
-            params,
-            boundary_rows,
-            blocks: vec![0.0; intervals * states * w],
-            boundary: vec![0.0; boundary_rows * w],
-            extra_rows: 0,
-            extra: Vec::new(),
-        }
+        self.states = states;
+        self.intervals = intervals;
+        self.params = params;
+        self.boundary_rows = boundary_rows;
+        self.blocks.resize(intervals * states * w, 0.0);
+        self.boundary.resize(boundary_rows * w, 0.0);
+        self.extra_rows = 0;
+        self.extra.clear();
+        self
     }
 
     /// Width `2m + k` of a local block.
@@ -227,9 +239,12 @@ impl<M: Model> Assembly<'_, M> {
                 }
                 self.model.rhs(xv, &y, &p, &mut f);
                 let targets = &columns[lo..(lo + N).min(directions)];
+                let contiguous = lo == 0 && k == 0 && read == N;
                 for ((fr, row), out) in f.iter().zip(d.chunks_exact_mut(wd)).zip(&mut *value) {
                     *out = fr.re;
                     match &fr.eps.0 {
+                        // All N directions are the leading states: one fixed-size copy.
+                        Some(v) if contiguous => row[..N].copy_from_slice(v.as_slice()),
                         Some(v) => targets.iter().zip(v.iter()).for_each(|(&c, &e)| row[c] = e),
                         None => targets.iter().for_each(|&c| row[c] = 0.0),
                     }

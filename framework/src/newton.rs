@@ -31,6 +31,14 @@ pub trait NonlinearSystem {
     fn unknowns(&self) -> usize;
     /// An empty Jacobian of the right shape.
     fn new_jacobian(&self) -> Jacobian;
+    /// `spare` (a Jacobian of an earlier solve) brought to this system's
+    /// shape, reusing its storage: large Jacobians then cost no allocation
+    /// and zeroing per solve. Every entry is overwritten by
+    /// [`NonlinearSystem::jacobian`] before it is read. Default: a new one.
+    fn reshape_jacobian(&self, spare: Jacobian) -> Jacobian {
+        drop(spare);
+        self.new_jacobian()
+    }
     /// `r = R(u)`.
     fn residual(&self, u: &[f64], r: &mut [f64]);
     /// `jac = R'(u)`.
@@ -176,10 +184,26 @@ pub fn solve<S: NonlinearSystem>(
     options: &NewtonOptions,
     solver: &mut LinearSolver,
 ) -> Result<NewtonReport, NewtonError> {
+    let mut jac = match solver.spare_jacobian.take() {
+        Some(spare) => system.reshape_jacobian(spare),
+        None => system.new_jacobian(),
+    };
+    let result = iterate(system, u0, options, solver, &mut jac);
+    solver.spare_jacobian = Some(jac);
+    result
+}
+
+/// The iteration of [`solve`], with the Jacobian storage given.
+fn iterate<S: NonlinearSystem>(
+    system: &S,
+    u0: Vec<f64>,
+    options: &NewtonOptions,
+    solver: &mut LinearSolver,
+    jac: &mut Jacobian,
+) -> Result<NewtonReport, NewtonError> {
     let n = system.unknowns();
     let mut u = u0;
     let mut r = vec![0.0; n];
-    let mut jac = system.new_jacobian();
     let mut report = NewtonReport {
         iterations: 0,
         jacobians: 0,
@@ -214,11 +238,11 @@ pub fn solve<S: NonlinearSystem>(
         report.iterations = iteration + 1;
         iteration += 1;
         if !reuse {
-            system.jacobian(&u, &mut jac);
+            system.jacobian(&u, jac);
             report.jacobians += 1;
             // The row scales while this Jacobian is in use.
             magnitudes = jac.row_magnitudes(&u, options.absolute_tolerance);
-            if let Err(e) = solver.factor(&jac, |c| system.column_location(c)) {
+            if let Err(e) = solver.factor(jac, |c| system.column_location(c)) {
                 return fail(report, u, NewtonFailure::Linear(e.to_string()));
             }
         }

@@ -412,7 +412,10 @@ impl<M: Model> NonlinearSystem for Discretised<'_, M> {
     }
 
     fn new_jacobian(&self) -> Jacobian {
-        Jacobian::zeros(
+        self.reshape_jacobian(Jacobian::default())
+    }
+    fn reshape_jacobian(&self, spare: Jacobian) -> Jacobian {
+        spare.reshaped(
             self.problem.model.states(),
             self.problem.mesh.intervals(),
             self.assembly.active.len(),

@@ -26,7 +26,10 @@ impl<S: NonlinearSystem> NonlinearSystem for Arclength<'_, S> {
         self.inner.unknowns()
     }
     fn new_jacobian(&self) -> Jacobian {
-        let mut jac = self.inner.new_jacobian();
+        self.reshape_jacobian(Jacobian::default())
+    }
+    fn reshape_jacobian(&self, spare: Jacobian) -> Jacobian {
+        let mut jac = self.inner.reshape_jacobian(spare);
         jac.set_extra_rows(&[self.direction]);
         jac
     }

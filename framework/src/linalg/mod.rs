@@ -35,6 +35,8 @@ pub struct LinearSolver {
     banded: BandedLu,
     sparse: SparseLu,
     using_banded: bool,
+    /// Storage of the last Newton solve's Jacobian, reused by the next one.
+    pub(crate) spare_jacobian: Option<Jacobian>,
 }
 
 impl LinearSolver {
