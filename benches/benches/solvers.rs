@@ -123,7 +123,8 @@ fn bratu_arclength(c: &mut Criterion) {
 
 fn macro_curve(c: &mut Criterion) {
     // The Fig 3 base case: the F–A branch from A = 1e-4 R̄_s to R̄_s/0.9 with
-    // its located pull-off fold and the refined-mesh re-location.
+    // its located pull-off fold and the refined-mesh re-location, in steps
+    // of A of at most 3.75 % of that range: 300 points (the size).
     let input = tabor_models::jkr::MacroInput {
         gamma: 0.05,
         t_pre: 0.01,
@@ -137,9 +138,9 @@ fn macro_curve(c: &mut Criterion) {
         let problem = tabor_models::jkr::MacroProblem::new(input, intervals).unwrap();
         let a_max = problem.problem.model().inner.rs_bar / 0.9;
         group.bench_with_input(
-            BenchmarkId::new("fig3_base", intervals),
+            BenchmarkId::new("fig3_base_300_points", intervals),
             &intervals,
-            |b, _| b.iter(|| problem.branch(a_max).unwrap()),
+            |b, _| b.iter(|| problem.branch_with_step(a_max, 0.0375 * a_max).unwrap()),
         );
     }
     group.finish();
