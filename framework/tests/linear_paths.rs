@@ -117,3 +117,28 @@ fn pattern_follows_a_boundary_row_that_starts_coupling() {
         assert!(worst < 1e-10, "{ends:?}: {worst:e}");
     }
 }
+
+#[test]
+fn structural_zeros_in_the_blocks() {
+    // Real models leave most of each block zero (`W' = dW` rows, states that
+    // feed nothing), so the factors reach much less far than the band; the
+    // banded solves stop at each column's last nonzero. The same zero
+    // pattern in every interval, as a discretisation gives, with
+    // parameters and a dense row so that the band is wide.
+    let (m, k) = (4, 2);
+    let ends = [(true, false), (true, false), (true, true), (false, true), (false, true)];
+    let mut jac = random(m, 60, k, 1, &ends, 11);
+    let w = jac.local_width();
+    for (t, value) in jac.blocks.iter_mut().enumerate() {
+        let (row, column) = ((t / w) % m, t % w);
+        if column < 2 * m && (row + column) % 3 == 0 {
+            *value = 0.0;
+        }
+        if column == m + row {
+            *value = 2.0;
+        }
+    }
+    let (banded, sparse, difference) = solve_both(&jac);
+    assert!(banded < 1e-9 && sparse < 1e-9, "{banded:e} {sparse:e}");
+    assert!(difference < 1e-8, "{difference:e}");
+}

@@ -16,6 +16,9 @@ pub struct BandedLu {
     pivots: Vec<usize>,
     /// `1 / U_jj`, so that the back substitution multiplies.
     inverse_diagonal: Vec<f64>,
+    /// Per column, how far below the diagonal `L` and above it `U` reach to
+    /// their last nonzero: the solves stop there.
+    extents: Vec<(u32, u32)>,
 }
 
 impl BandedLu {
@@ -61,6 +64,13 @@ impl BandedLu {
         self.inverse_diagonal.resize(n, 0.0);
         let mut ju = 0usize;
         let mut multipliers = vec![0.0; kl];
+        // The band is wider than the fill of a block-structured matrix
+        // (per-node parameter copies, running sums, room for pivoting): the
+        // solves need only each column's reach to its last nonzero, half to
+        // two thirds of the band in the membrane models.
+        let extents = &mut self.extents;
+        extents.clear();
+        extents.resize(n, (0, 0));
         for j in 0..n {
             let km = kl.min(n - 1 - j);
             let column = &mut ab[j * ldab..(j + 1) * ldab];
@@ -90,6 +100,11 @@ impl BandedLu {
                 *v *= inverse;
                 *l = *v;
             }
+            let reach_l = multipliers[..km]
+                .iter()
+                .rposition(|&l| l != 0.0)
+                .map_or(0, |i| i + 1);
+            extents[j].0 = reach_l as u32;
             let later = ab[(j + 1) * ldab..(ju + 1) * ldab].chunks_exact_mut(ldab);
             for (offset, column) in later.enumerate() {
                 // Row j sits at `d − 1 − offset` in column `j + 1 + offset`.
@@ -99,16 +114,21 @@ impl BandedLu {
                 }
                 let value = column[top];
                 if value != 0.0 {
+                    // U_jc: the first (topmost) nonzero of column c sets its reach.
+                    let reach = &mut extents[j + 1 + offset].1;
+                    if *reach == 0 {
+                        *reach = offset as u32 + 1;
+                    }
                     let mut update = |km: usize| {
                         column[top + 1..=top + km]
                             .iter_mut()
                             .zip(&multipliers[..km])
                             .for_each(|(t, l)| *t -= l * value)
                     };
-                    if km == kl {
+                    if reach_l == kl {
                         update(kl)
                     } else {
-                        update(km)
+                        update(reach_l)
                     }
                 }
             }
@@ -134,7 +154,7 @@ impl BandedLu {
                 x.swap(j, p);
             }
             let xj = x[j];
-            let km = kl.min(n - 1 - j);
+            let km = self.extents[j].0 as usize;
             if km > 0 {
                 // x[j+1] first: the next column waits for it.
                 x[j + 1] -= column[d + 1] * xj;
@@ -148,7 +168,7 @@ impl BandedLu {
             let column = &self.ab[j * ldab..(j + 1) * ldab];
             x[j] *= self.inverse_diagonal[j];
             let xj = x[j];
-            let top = j.saturating_sub(d);
+            let top = j - self.extents[j].1 as usize;
             if top < j {
                 // x[j−1] first: the next column waits for it. Column j from
                 // row `top` down to the diagonal is contiguous.
