@@ -126,7 +126,13 @@ fn structural_zeros_in_the_blocks() {
     // pattern in every interval, as a discretisation gives, with
     // parameters and a dense row so that the band is wide.
     let (m, k) = (4, 2);
-    let ends = [(true, false), (true, false), (true, true), (false, true), (false, true)];
+    let ends = [
+        (true, false),
+        (true, false),
+        (true, true),
+        (false, true),
+        (false, true),
+    ];
     let mut jac = random(m, 60, k, 1, &ends, 11);
     let w = jac.local_width();
     for (t, value) in jac.blocks.iter_mut().enumerate() {

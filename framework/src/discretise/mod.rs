@@ -104,20 +104,17 @@ impl Scheme {
     ) {
         // The product's loops are `m` long (see `crate::unroll`).
         with_constant!(m, [1, 2, 3, 4, 5, 6, 7, 8] => |m| {
-            self.interval_kernel(h, da, db, dm, m, k, block)
+            self.interval_kernel(h, [da, db, dm], (m, k), block)
         })
     }
 
-    #[allow(clippy::too_many_arguments)]
+    /// [`Scheme::interval_jacobian`] for the (constant) sizes `(m, k)`.
     #[inline(always)]
     fn interval_kernel(
         self,
         h: f64,
-        da: &[f64],
-        db: &[f64],
-        dm: &[f64],
-        m: usize,
-        k: usize,
+        [da, db, dm]: [&[f64]; 3],
+        (m, k): (usize, usize),
         block: &mut [f64],
     ) {
         let wd = m + k;
