@@ -153,7 +153,7 @@ impl Pattern {
                 bc_base + coupled[x - jac.extra_rows]
             }
         };
-        let mut entries: Vec<(usize, usize, Source)> = Vec::with_capacity(jac.blocks.len() * 2);
+        let mut entries: Vec<(usize, usize, Source)> = Vec::new();
         let mut rhs_row: Vec<usize> = Vec::with_capacity(n);
         let boundary_rows = |end: End,
                              node: usize,
@@ -194,7 +194,13 @@ impl Pattern {
             for r in 0..m {
                 let row = rhs_row.len();
                 rhs_row.push(i * m + r);
-                let t = (i * m + r) * w;
+                // Interval i's rows and columns are interval 0's shifted by
+                // i nodes: only interval 0's block entries are needed (for
+                // the template and the bandwidths).
+                if i > 0 {
+                    continue;
+                }
+                let t = r * w;
                 for c in 0..2 * m {
                     entries.push((row, (i + c / m) * big_m + c % m, Source::Block(t + c)));
                 }
@@ -259,12 +265,7 @@ impl Pattern {
         for (r, c, source) in entries {
             let at = c * ldab + kl + ku + r - c;
             match source {
-                Source::Block(t) if t < m * w => pattern.block_template[t] = at,
-                Source::Block(t) => debug_assert_eq!(
-                    at,
-                    pattern.block_template[t % (m * w)] + t / (m * w) * pattern.block_stride,
-                    "interval blocks are translates of the first"
-                ),
+                Source::Block(t) => pattern.block_template[t] = at,
                 Source::Boundary(t, factor) => pattern.boundary.push((t, (at, factor))),
                 Source::Extra(t) => pattern.extra[t] = (at, -1.0),
                 Source::Constant(v) => pattern.constants.push((at, v)),
