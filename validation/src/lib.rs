@@ -13,3 +13,4 @@ pub mod plot;
 pub mod reference;
 pub mod reproduce;
 pub mod run;
+mod sweep_threads;

@@ -52,7 +52,7 @@ enum Command {
         /// CSV output, written point by point.
         #[arg(long)]
         out: PathBuf,
-        /// Parallel jobs (contiguous pieces of the range); default: all cores.
+        /// Parallel jobs (the range swept from both ends, in jobs/2 pieces); default: all cores.
         #[arg(long)]
         jobs: Option<usize>,
         /// Print the summary as one JSON object.

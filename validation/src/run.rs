@@ -5,7 +5,7 @@ use std::path::Path;
 
 use tabor_framework::prelude::*;
 use tabor_models::error::ModelError;
-use tabor_models::micro::{MicroProblem, PullOff, SweepPoint, DEFAULT_SPACING};
+use tabor_models::micro::{MicroProblem, PullOff, DEFAULT_SPACING};
 use tabor_models::tabor::{Dimensionless, Regime, SiInput};
 use tabor_models::traction::Lj39;
 
@@ -432,9 +432,9 @@ pub fn sweep_inputs(
 /// progress bar on a terminal; Ctrl-C stops after the current points and
 /// keeps the rows written.
 ///
-/// With `jobs > 1` the range is cut into `jobs` contiguous pieces swept in
-/// parallel (each warm-started within itself, its first point cold); rows
-/// are still written in order, each as soon as all before it are done.
+/// With `jobs > 1` the range is swept from both ends at once (in `jobs / 2`
+/// contiguous pieces, see `sweep_threads`); rows are still written in
+/// order, each as soon as all before it are done.
 ///
 /// # Errors
 /// [`JobError`] for bad input, unwritable output or a failed point (the rows
@@ -463,34 +463,16 @@ pub fn sweep_job(
     // A second handler cannot be installed in the same process; ignore that case.
     let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::SeqCst));
     let bar = indicatif::ProgressBar::new(inputs.len() as u64);
-    let piece = inputs.len().div_ceil(jobs.max(1));
-    let (tx, rx) = std::sync::mpsc::channel::<(usize, Result<SweepPoint, String>)>();
     let mut written = 0;
     let mut failure: Option<JobError> = None;
-    std::thread::scope(|scope| {
-        for (c, chunk) in inputs.chunks(piece).enumerate() {
-            let (tx, stop) = (tx.clone(), &stop);
-            scope.spawn(move || {
-                let mut k = c * piece;
-                let result = tabor_models::micro::sweep(
-                    &Lj39,
-                    chunk,
-                    DEFAULT_SPACING,
-                    Scheme::Collocation,
-                    |p| {
-                        let sent = tx.send((k, Ok(p.clone()))).is_ok();
-                        k += 1;
-                        sent && !stop.load(std::sync::atomic::Ordering::SeqCst)
-                    },
-                );
-                if let Err(e) = result {
-                    let _ = tx.send((k, Err(e.to_string())));
-                }
-            });
-        }
-        drop(tx);
+    crate::sweep_threads::sweep_parallel(&inputs, jobs, &stop, |rx| {
         let mut pending = std::collections::BTreeMap::new();
         for (k, result) in rx {
+            // Near the meeting point of the two ends a point may come twice:
+            // the first result is kept (a success over a failure).
+            if k < written || matches!(pending.get(&k), Some(Ok(_))) {
+                continue;
+            }
             pending.insert(k, result);
             while failure.is_none() {
                 let Some(result) = pending.remove(&written) else {
