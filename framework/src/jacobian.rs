@@ -289,13 +289,14 @@ impl<M: Model> Assembly<'_, M> {
         let nb = jac.boundary_rows;
         let mut out = vec![zero; nb];
         let pbase = (n + 1) * m;
+        let units = Units::<N>::new();
         for lo in (0..w).step_by(N) {
             for j in 0..m {
-                ya[j] = seed::<N>(u[j], j, lo);
-                yb[j] = seed::<N>(u[n * m + j], m + j, lo);
+                units.seed(&mut ya[j], u[j], j, lo);
+                units.seed(&mut yb[j], u[n * m + j], m + j, lo);
             }
             for (s, &idx) in self.active.iter().enumerate() {
-                p[idx] = seed::<N>(u[pbase + s], 2 * m + s, lo);
+                units.seed(&mut p[idx], u[pbase + s], 2 * m + s, lo);
             }
             self.model.boundary(&ya, &yb, &p, &mut out);
             for r in 0..nb {
@@ -337,7 +338,7 @@ impl<M: Model> Assembly<'_, M> {
 
 /// The `N` unit seeds, built once per assembly: writing a seeded state in
 /// place from them (rather than building a fresh dual and moving it) avoids
-/// a store-forwarding stall per seed that cost a quarter of the assembly.
+/// a store-forwarding stall per seed (6 % of the assembly at 2000 intervals).
 struct Units<const N: usize>(Vec<DualSVec64<N>>);
 
 impl<const N: usize> Units<N> {
@@ -361,15 +362,6 @@ impl<const N: usize> Units<N> {
             out.eps.0 = None;
         }
         out.re = value;
-    }
-}
-
-#[inline]
-fn seed<const N: usize>(value: f64, local: usize, lo: usize) -> DualSVec64<N> {
-    if local >= lo && local < lo + N {
-        DualSVec64::<N>::from_re(value).derivative(local - lo)
-    } else {
-        value.into()
     }
 }
 
