@@ -232,7 +232,11 @@ impl<M: Model> Assembly<'_, M> {
         let mut derivatives = |xv: f64, state: &[f64], value: &mut [f64], d: &mut [f64]| {
             for lo in (0..directions).step_by(N) {
                 for (j, (yj, &v)) in y.iter_mut().zip(state).enumerate() {
-                    units.seed(yj, v, if j < read { j } else { usize::MAX }, lo);
+                    if j < read {
+                        units.seed(yj, v, j, lo);
+                    } else {
+                        constant(yj, v);
+                    }
                 }
                 for (s, &idx) in self.active.iter().enumerate() {
                     units.seed(&mut p[idx], u[pbase + s], read + s, lo);
@@ -358,11 +362,18 @@ impl<const N: usize> Units<N> {
                 (Some(v), Some(unit)) => v.copy_from(unit),
                 _ => out.eps.clone_from(&self.0[local - lo].eps),
             }
+            out.re = value;
         } else {
-            out.eps.0 = None;
+            constant(out, value);
         }
-        out.re = value;
     }
+}
+
+/// `*out = value` with no derivative, in place.
+#[inline]
+fn constant<const N: usize>(out: &mut DualSVec64<N>, value: f64) {
+    out.eps.0 = None;
+    out.re = value;
 }
 
 #[inline]
