@@ -37,17 +37,19 @@ impl Model for SlopeDriven {
         r[2] = ya[1] - p[1];
     }
     fn outputs(&self) -> Vec<String> {
-        vec!["force".into()]
+        vec!["force".into(), "slope".into()]
     }
-    fn output<D: Scalar>(&self, _ya: &[D], _yb: &[D], p: &[D], _i: &[D], o: &mut [D]) {
+    fn output<D: Scalar>(&self, ya: &[D], _yb: &[D], p: &[D], _i: &[D], o: &mut [D]) {
         o[0] = p[0];
+        // Moves with the driving parameter, as a displacement does.
+        o[1] = ya[1];
     }
 }
 
 const FOLD_RTOL: f64 = 1e-9;
 
-#[test]
-fn output_maximum_under_displacement_control_is_the_force_controlled_fold() {
+/// The slope-driven problem with `λ` free, and its solution at `s = 0`.
+fn slope_driven() -> (BvpProblem<SlopeDriven>, Solution) {
     let mesh = Mesh::uniform(0.0, 1.0, 400).unwrap();
     let mut problem = BvpProblem::new(SlopeDriven, Scheme::Collocation, mesh).unwrap();
     problem.free("lambda").unwrap();
@@ -57,6 +59,12 @@ fn output_maximum_under_displacement_control_is_the_force_controlled_fold() {
             &NewtonOptions::default(),
         )
         .unwrap();
+    (problem, start)
+}
+
+#[test]
+fn output_maximum_under_displacement_control_is_the_force_controlled_fold() {
+    let (problem, start) = slope_driven();
     let options = ContinuationOptions {
         step: StepControl {
             initial: 0.2,
@@ -122,4 +130,57 @@ fn output_maximum_under_displacement_control_is_the_force_controlled_fold() {
         "{}",
         fold.parameter
     );
+}
+
+#[test]
+fn output_change_guard_watches_only_the_guarded_outputs() {
+    let (problem, start) = slope_driven();
+    let run = |guarded: &[&str]| {
+        let options = ContinuationOptions {
+            step: StepControl {
+                initial: 0.2,
+                max: 5.0,
+                max_output_change: 0.2,
+                guarded_outputs: guarded.iter().map(|g| g.to_string()).collect(),
+                ..Default::default()
+            },
+            extrema: vec!["force".into()],
+            bounds: tabor_framework::continuation::Bounds {
+                parameter_max: 12.0,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        Palc.run(&problem, &start, "s", &options, &mut ())
+            .map_err(|e| e.to_string())
+    };
+    let peak = |branch: &tabor_framework::continuation::Branch| {
+        branch
+            .specials_of(&SpecialKind::OutputExtremum {
+                output: "force".into(),
+            })
+            .next()
+            .expect("force maximum")
+            .outputs[0]
+    };
+    // The largest accepted change of output `j` relative to the guard's scale.
+    let largest = |branch: &tabor_framework::continuation::Branch, j: usize| {
+        branch
+            .points
+            .windows(2)
+            .map(|w| (w[1].outputs[j] - w[0].outputs[j]).abs() / w[0].outputs[j].abs().max(1.0))
+            .fold(0.0, f64::max)
+    };
+    let all = run(&[]).unwrap();
+    let force = run(&["force"]).unwrap();
+    // Guarding every output, no step moves the slope by more than the
+    // guard; guarding the force alone, the slope (which moves with s) may.
+    assert!(largest(&all, 1) <= 0.2, "{}", largest(&all, 1));
+    assert!(largest(&force, 1) > 0.2, "{}", largest(&force, 1));
+    assert!(largest(&force, 0) <= 0.2, "{}", largest(&force, 0));
+    for branch in [&all, &force] {
+        assert!((peak(branch) - BRATU_FOLD).abs() / BRATU_FOLD < FOLD_RTOL);
+    }
+    let err = run(&["nonexistent"]).unwrap_err();
+    assert!(err.contains("nonexistent"), "{err}");
 }

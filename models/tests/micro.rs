@@ -30,15 +30,36 @@ fn pull_off_at_lambda_e_1_matches_converged_reference() {
         MicroProblem::rescaled(Lj39, &dimensionless(1.0, 100.0), 0.05, Scheme::Collocation)
             .unwrap();
     let pull_off = problem.pull_off(&mut ()).unwrap();
-    assert!(
-        (pull_off.f_c - CONVERGED).abs() < QUOTED + 2e-8,
-        "F_c = {}",
-        pull_off.f_c
-    );
+    // The default mesh is sized for the 1e-6 relative, not for the
+    // reference's eight digits: the estimate must be below that goal and
+    // must bound the true error (up to the reference's rounding).
     assert!(
         pull_off.f_c_error < 1e-6 * pull_off.f_c,
         "error estimate {}",
         pull_off.f_c_error
+    );
+    assert!(
+        (pull_off.f_c - CONVERGED).abs() < QUOTED + pull_off.f_c_error,
+        "F_c = {} ± {}",
+        pull_off.f_c,
+        pull_off.f_c_error
+    );
+    // On the mesh with h halved the error falls by 2⁴ (fourth order) and
+    // meets the reference to its eight digits.
+    let fine = MicroProblem::rescaled(Lj39, &dimensionless(1.0, 100.0), 0.025, Scheme::Collocation)
+        .unwrap()
+        .pull_off(&mut ())
+        .unwrap();
+    assert!(
+        (fine.f_c - CONVERGED).abs() < QUOTED + fine.f_c_error,
+        "F_c(h/2) = {} ± {}",
+        fine.f_c,
+        fine.f_c_error
+    );
+    assert!(
+        fine.f_c_error < QUOTED,
+        "error estimate (h/2) {}",
+        fine.f_c_error
     );
     // The authors' H_c on their 0.01 grid is 33.27.
     assert!(
@@ -210,7 +231,7 @@ fn split_and_disc_geometries_agree_at_lambda_e_10() {
 #[test]
 fn split_and_disc_geometries_agree_in_the_transition() {
     // From SPLIT_LAMBDA on, unpressurised pull-offs use the split geometry;
-    // both are converged to a few 1e-8 at the default spacing.
+    // both meet the 1e-6 goal at the default spacing.
     for lambda_e in [SPLIT_LAMBDA, 1.0] {
         let (fs, fd) = split_and_disc(lambda_e, 0.05);
         assert!(fs.f_c_error < 1e-6 * fs.f_c && fd.f_c_error < 1e-6 * fd.f_c);

@@ -19,9 +19,15 @@ pub struct StepControl {
     /// Largest angle (radians, in (0, π/2)) between successive tangents; a
     /// step that turns more is rejected and retried shorter.
     pub max_angle: f64,
-    /// Largest change of any output in one step, relative to `max(1, |output|)`
-    /// (> 0); a larger jump is rejected as a probable branch switch.
+    /// Largest change of a guarded output in one step, relative to
+    /// `max(1, |output|)` (> 0); a larger jump is rejected as a probable
+    /// branch switch.
     pub max_output_change: f64,
+    /// Outputs that `max_output_change` guards; empty: all. Name only
+    /// those in which a branch switch shows as a jump: an output that moves
+    /// with the parameter (a displacement along a displacement-controlled
+    /// branch) would otherwise cap every step at a fraction of its value.
+    pub guarded_outputs: Vec<String>,
 }
 
 impl Default for StepControl {
@@ -33,6 +39,7 @@ impl Default for StepControl {
             target_iterations: 4,
             max_angle: 0.35,
             max_output_change: 0.5,
+            guarded_outputs: Vec::new(),
         }
     }
 }

@@ -327,6 +327,18 @@ impl Palc {
             }
             Err(e) => return Err(run.fail(e.to_string(), 0.0)),
         };
+        let names = &run.branch.output_names;
+        if let Some(unknown) = options
+            .step
+            .guarded_outputs
+            .iter()
+            .find(|g| !names.contains(g))
+        {
+            let why = format!(
+                "step.guarded_outputs names `{unknown}`, which is not an output (outputs: {names:?})"
+            );
+            return Err(run.fail(why, 0.0));
+        }
         run.active = problem.free_parameters().to_vec();
         run.active.push(run.lambda);
         let n_nodal = start.values.len();
@@ -416,8 +428,16 @@ impl Palc {
                 .last()
                 .map(|p| p.outputs.clone())
                 .unwrap_or_default();
-            let jump =
-                point.outputs.iter().zip(&last).any(|(a, b)| {
+            let jump = point
+                .outputs
+                .iter()
+                .zip(&last)
+                .zip(&run.branch.output_names)
+                .filter(|(_, name)| {
+                    options.step.guarded_outputs.is_empty()
+                        || options.step.guarded_outputs.contains(name)
+                })
+                .any(|((a, b), _)| {
                     (a - b).abs() > options.step.max_output_change * b.abs().max(1.0)
                 });
             if (cos.acos() > options.step.max_angle || jump) && ds > options.step.min * 2.0 {

@@ -357,6 +357,9 @@ impl<L: TractionLaw> MicroProblem<L> {
                 max_angle: 0.8,
                 target_iterations: 7,
                 max_output_change: 0.3,
+                // A jump to another branch shows in the force; the centre
+                // deflection follows Δ and would cap the steps at 0.3 of it.
+                guarded_outputs: vec!["force".into()],
                 ..Default::default()
             },
             bounds,

@@ -56,15 +56,19 @@ where
     }
 }
 
-/// Largest ξ-spacing, away from the cut.
-const MAX_SPACING: f64 = 1.0 / 64.0;
+/// Largest ξ-spacing away from the cut, per unit of the fine spacing `h`
+/// (1/25 at the default `h = 0.05`): tied to `h` so that refining `h`
+/// refines the whole mesh, which convergence studies rely on. At the default
+/// the far field then contributes ~2e-7 to F_c at λ = 1 (1/64 gave ~1e-8
+/// for 1.8× the nodes and time; the issue asks for 1e-6).
+const MAX_SPACING_PER_H: f64 = 0.8;
 /// Growth of the spacing per interval away from the cut.
-const GROWTH: f64 = 1.05;
+const GROWTH: f64 = 1.1;
 
 /// The ξ-mesh for Tabor parameter `lambda`: radial spacing
 /// `h √(min(1, 10/λ))` at the cut for contact radii up to `2√λ + 2`
 /// (an upper bound of the contact radius along a retraction), growing by
-/// 5 % per interval away from it.
+/// 10 % per interval away from it up to `0.8 h`.
 ///
 /// # Errors
 /// [`MeshError`] for non-positive or non-finite input.
@@ -76,7 +80,8 @@ pub fn split_mesh(lambda: f64, h: f64) -> Result<Mesh, MeshError> {
         });
     }
     let radial = h * (10.0 / lambda).min(1.0).sqrt();
-    let mut dx = (radial / (2.0 * lambda.sqrt() + 2.0)).min(MAX_SPACING);
+    let max_spacing = MAX_SPACING_PER_H * h;
+    let mut dx = (radial / (2.0 * lambda.sqrt() + 2.0)).min(max_spacing);
     let mut from_cut = vec![0.0];
     let mut x = 0.0;
     while x < 1.0 {
@@ -86,7 +91,7 @@ pub fn split_mesh(lambda: f64, h: f64) -> Result<Mesh, MeshError> {
             x += dx;
         }
         from_cut.push(x);
-        dx = (dx * GROWTH).min(MAX_SPACING);
+        dx = (dx * GROWTH).min(max_spacing);
     }
     Mesh::from_nodes(from_cut.iter().rev().map(|d| 1.0 - d).collect())
 }

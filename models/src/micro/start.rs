@@ -68,10 +68,19 @@ pub fn solve_from_flat<L: TractionLaw>(
                 s = next;
                 step = (step * 1.5).min(STEP);
             }
-            Err(_) if step > MIN_STEP => step *= 0.5,
             Err(_) => {
-                problem.set_values(&solution.params);
-                return through_folds(problem, solution, options);
+                // Halve the step; halvings that still land on s = 0 would
+                // repeat the solve that just failed, so they are skipped.
+                loop {
+                    if step <= MIN_STEP {
+                        problem.set_values(&solution.params);
+                        return through_folds(problem, solution, options);
+                    }
+                    step *= 0.5;
+                    if s - step > 0.0 {
+                        break;
+                    }
+                }
             }
         }
     }
