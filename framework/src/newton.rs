@@ -145,7 +145,8 @@ impl NewtonOptions {
     }
 }
 
-/// Scaled RMS norm `sqrt(mean((v_j / (atol + rtol |u_j|))²))`.
+/// Scaled RMS norm `sqrt(mean((v_j / (atol + rtol |u_j|))²))`, scaled at
+/// the iterate `u`.
 fn scaled_norm(v: &[f64], u: &[f64], options: &NewtonOptions) -> f64 {
     let sum: f64 = v
         .iter()
@@ -307,7 +308,11 @@ fn iterate<S: NonlinearSystem>(
                     .zip(&r_trial)
                     .for_each(|(s, v)| *s = -v);
                 if solver.solve(&mut simplified).is_ok() {
-                    let simplified_norm = scaled_norm(&simplified, &trial, options);
+                    // Scaled at `u`, like the step it is compared with
+                    // (NLEQ-ERR): scaled at the trial, a state passing
+                    // near zero there would change the weights and fail
+                    // good steps (the Fig 4a sweep: 1.57 → 1.2 s).
+                    let simplified_norm = scaled_norm(&simplified, &u, options);
                     contraction = simplified_norm / step_norm;
                     accepted =
                         simplified_norm <= (1.0 - damping / 4.0) * step_norm || step_norm <= 1.0;
