@@ -4,14 +4,20 @@
 //! The contact radius scales as `√λ` (in units of √(z0 R_s)) and the
 //! contact line has a width of order one, so the fine zone spans
 //! `[0, min(𝓡_f, 2√λ + 8)]` with spacing `h`, and the spacing then grows by
-//! 4 % per interval up to `𝓡_f/50`. At `h = 0.05` this is a few hundred to
-//! two thousand intervals, against the authors' uniform 6000–15000.
+//! 8 % per interval up to `𝓡_f/25`. Below λ = 0.1 (the Bradley-like regime,
+//! no contact line: the traction varies on the scale of the gap, which is
+//! of order one) the fine spacing widens smoothly to `2h` at λ ≤ 0.025. At
+//! the default `h = 0.05` this is 140–300 intervals for F_c to a few 1e-7
+//! (λ_E = 10⁻³ … 0.1, 𝓡_f = 100), against the authors' uniform 6000–15000.
 
 use tabor_framework::error::MeshError;
 use tabor_framework::mesh::Mesh;
 
 /// Default fine spacing (collocation; F_c converges like h⁴, see the tests).
 pub const DEFAULT_SPACING: f64 = 0.05;
+
+/// λ below which the fine spacing widens (up to `2h` at a quarter of it).
+const BRADLEY_LAMBDA: f64 = 0.1;
 
 /// The mesh for membrane radius `rf`, Tabor parameter `lambda` and fine spacing `h`.
 ///
@@ -24,6 +30,7 @@ pub fn micro_mesh(rf: f64, lambda: f64, h: f64) -> Result<Mesh, MeshError> {
             ratio: h,
         });
     }
+    let h = h * (BRADLEY_LAMBDA / lambda).sqrt().clamp(1.0, 2.0);
     let fine_end = (2.0 * lambda.sqrt() + 8.0).min(rf);
     let fine = (fine_end / h).ceil().max(1.0) as usize;
     let mut nodes: Vec<f64> = (0..=fine)
@@ -31,9 +38,9 @@ pub fn micro_mesh(rf: f64, lambda: f64, h: f64) -> Result<Mesh, MeshError> {
         .collect();
     let mut x = fine_end;
     let mut dx = fine_end / fine as f64;
-    let max_dx = (rf / 50.0).max(dx);
+    let max_dx = (rf / 25.0).max(dx);
     while x < rf {
-        dx = (dx * 1.04).min(max_dx);
+        dx = (dx * 1.08).min(max_dx);
         if x + 1.5 * dx >= rf {
             x = rf;
         } else {

@@ -483,10 +483,20 @@ impl<L: TractionLaw> MicroProblem<L> {
     }
 
     /// Complete a located pull-off point on the base mesh into a [`PullOff`]:
-    /// re-locate it on the halved mesh for the error estimate.
+    /// its force on the halved mesh gives the value and the error estimate.
+    ///
+    /// A force maximum is stationary in Δ, so the halved mesh's maximum is
+    /// its force at the base mesh's Δ_c up to `F'' δΔ²/2`, with `δΔ` the
+    /// shift of Δ_c between the meshes: a plain solve there, 9e-9 below the
+    /// refined fold at λ_E = 1 and under 2e-10 from λ_E = 10 (𝓡_f = 100),
+    /// against error estimates of 3e-7 and 1e-8, at a fraction of the cost
+    /// (the fold system has twice the states and nested dual numbers; the
+    /// Fig 4a sweep takes 1.02 → 0.79 s). A jump-out is
+    /// not stationary (the force there moves with the fold): it is
+    /// re-located on the halved mesh.
     ///
     /// # Errors
-    /// [`ModelError::Solve`] if the refined fold solve fails.
+    /// [`ModelError::Solve`] if the refined solve fails.
     pub(crate) fn finish_pull_off(
         &self,
         coarse: LocatedFold,
@@ -496,10 +506,17 @@ impl<L: TractionLaw> MicroProblem<L> {
     ) -> Result<PullOff, ModelError> {
         let mut refined = self.problem.clone();
         refined.mesh = self.problem.mesh.halved();
-        let fine = Self::relocate(&refined, kind, &coarse, &self.newton)?;
-        let (f_coarse, f_fine) = (coarse.solution.outputs[0], fine.solution.outputs[0]);
+        let fine = match kind {
+            PullOffKind::ForceMaximum => {
+                let n = refined.parameter_values().len();
+                refined.set_values(&coarse.solution.params[..n]);
+                refined.solve(&Guess::Solution(&coarse.solution), &self.newton)?
+            }
+            PullOffKind::JumpOut => Self::relocate(&refined, kind, &coarse, &self.newton)?.solution,
+        };
+        let (f_coarse, f_fine) = (coarse.solution.outputs[0], fine.outputs[0]);
         let order = self.problem.scheme.order() as i32;
-        let delta_c = fine.solution.params[param::DELTA];
+        let delta_c = fine.params[param::DELTA];
         Ok(PullOff {
             kind,
             f_c: f_fine,
@@ -507,10 +524,10 @@ impl<L: TractionLaw> MicroProblem<L> {
             delta_c,
             h_c: delta_c - 1.0 - w_c,
             w_c,
-            mesh_points: fine.solution.mesh.nodes().len(),
+            mesh_points: fine.mesh.nodes().len(),
             geometry: self.geometry(),
             branch_steps,
-            solution: fine.solution,
+            solution: fine,
             located: coarse,
         })
     }
