@@ -4,7 +4,7 @@
 //! handler is an [`Observer`] in the application. `()` is the silent
 //! observer and a pair of observers is an observer.
 
-use crate::continuation::{Branch, BranchPoint, SpecialPoint};
+use crate::continuation::{Branch, BranchPoint, SpecialKind, SpecialPoint};
 use crate::problem::Solution;
 
 /// Whether a run goes on.
@@ -22,6 +22,13 @@ pub trait Observer {
     fn on_point(&mut self, _point: &BranchPoint, _solution: &Solution) -> Flow {
         Flow::Continue
     }
+    /// Before a detected fold is located, with the outputs at the two
+    /// branch points that bracket it: `false` skips the location (the fold
+    /// is reported bracketed), e.g. when the run is about to stop and the
+    /// fold cannot matter. With several observers, any one can veto.
+    fn wants_location(&mut self, _kind: &SpecialKind, _bracket: [&[f64]; 2]) -> bool {
+        true
+    }
     /// After a special point (fold, extremum, cusp) is found.
     fn on_special(&mut self, _special: &SpecialPoint) {}
     /// When the run ends (successfully or not).
@@ -33,6 +40,9 @@ impl Observer for () {}
 impl<O: Observer + ?Sized> Observer for &mut O {
     fn on_point(&mut self, point: &BranchPoint, solution: &Solution) -> Flow {
         (**self).on_point(point, solution)
+    }
+    fn wants_location(&mut self, kind: &SpecialKind, bracket: [&[f64]; 2]) -> bool {
+        (**self).wants_location(kind, bracket)
     }
     fn on_special(&mut self, special: &SpecialPoint) {
         (**self).on_special(special);
@@ -51,6 +61,12 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
         } else {
             Flow::Continue
         }
+    }
+    fn wants_location(&mut self, kind: &SpecialKind, bracket: [&[f64]; 2]) -> bool {
+        // Both are asked (no short circuit): either may veto.
+        let a = self.0.wants_location(kind, bracket);
+        let b = self.1.wants_location(kind, bracket);
+        a && b
     }
     fn on_special(&mut self, special: &SpecialPoint) {
         self.0.on_special(special);

@@ -89,3 +89,60 @@ fn finite_difference_fold_with_richardson_estimate() {
         "extrapolated fold {extrapolated} rel {rel:e}"
     );
 }
+
+/// Declines every location; counts the requests and remembers the bracket.
+struct Declines {
+    asked: usize,
+    bracket_outputs: usize,
+}
+
+impl Observer for Declines {
+    fn wants_location(&mut self, kind: &SpecialKind, bracket: [&[f64]; 2]) -> bool {
+        assert_eq!(*kind, SpecialKind::Fold);
+        self.asked += 1;
+        self.bracket_outputs = bracket[0].len().min(bracket[1].len());
+        false
+    }
+}
+
+#[test]
+fn an_observer_can_decline_a_fold_location() {
+    let (problem, start) = at_zero(Bratu, Scheme::Collocation, 100, "lambda").unwrap();
+    let options = ContinuationOptions {
+        step: tabor_framework::continuation::StepControl {
+            initial: 0.1,
+            max: 2.0,
+            ..Default::default()
+        },
+        max_steps: 40,
+        ..Default::default()
+    };
+    let mut observer = Declines {
+        asked: 0,
+        bracket_outputs: usize::MAX,
+    };
+    let branch = Palc
+        .run(&problem, &start, "lambda", &options, &mut observer)
+        .unwrap();
+    let folds: Vec<_> = branch.specials_of(&SpecialKind::Fold).collect();
+    assert_eq!(folds.len(), 1);
+    assert_eq!(observer.asked, 1);
+    assert_eq!(observer.bracket_outputs, branch.output_names.len());
+    match &folds[0].location {
+        Location::Bracketed { reason } => assert!(reason.contains("declined"), "{reason}"),
+        other => panic!("located although declined: {other:?}"),
+    }
+    // The pair of observers declines if either does.
+    let mut pair = (
+        (),
+        Declines {
+            asked: 0,
+            bracket_outputs: 0,
+        },
+    );
+    let branch = Palc
+        .run(&problem, &start, "lambda", &options, &mut pair)
+        .unwrap();
+    let fold = branch.specials_of(&SpecialKind::Fold).next().unwrap();
+    assert!(matches!(fold.location, Location::Bracketed { .. }));
+}

@@ -87,7 +87,12 @@ impl<M: Model + Clone> Run<'_, M> {
         o.iter().map(|d| d.eps).collect()
     }
 
-    fn locate_fold_between(&self, index: usize, candidates: [(&[f64], &[f64]); 2]) -> SpecialPoint {
+    fn locate_fold_between(
+        &self,
+        index: usize,
+        candidates: [(&[f64], &[f64]); 2],
+        wanted: bool,
+    ) -> SpecialPoint {
         let pick = if candidates[0].1.last().unwrap_or(&0.0).abs()
             <= candidates[1].1.last().unwrap_or(&0.0).abs()
         {
@@ -97,8 +102,11 @@ impl<M: Model + Clone> Run<'_, M> {
         };
         let (u, tau) = candidates[pick];
         let located = match self.options.folds {
-            Folds::Locate => locate_fold(&self.problem, self.lambda, u, tau, &self.options.newton)
-                .map_err(|e| e.to_string()),
+            Folds::Locate if wanted => {
+                locate_fold(&self.problem, self.lambda, u, tau, &self.options.newton)
+                    .map_err(|e| e.to_string())
+            }
+            Folds::Locate => Err("location declined by the observer".to_string()),
             _ => Err("location not requested".to_string()),
         };
         self.special(SpecialKind::Fold, index, u, located)
@@ -446,7 +454,9 @@ impl Palc {
             }
             let index = run.branch.points.len();
             if tau_new[n - 1].signum() != tau[n - 1].signum() && options.folds != Folds::Ignore {
-                let special = run.locate_fold_between(index, [(&u, &tau), (&u_new, &tau_new)]);
+                let wanted = observer.wants_location(&SpecialKind::Fold, [&last, &point.outputs]);
+                let special =
+                    run.locate_fold_between(index, [(&u, &tau), (&u_new, &tau_new)], wanted);
                 observer.on_special(&special);
                 run.branch.specials.push(special);
                 stable = stable.map(|s| !s);

@@ -353,9 +353,12 @@ impl<L: TractionLaw> MicroProblem<L> {
         let options = ContinuationOptions {
             step: StepControl {
                 initial: 0.05,
-                max: 1.0 + 0.5 * self.lambda,
-                max_angle: 0.8,
+                // Binding only at small λ, where the branch is gentle: 2 + λ
+                // takes λ_E = 1 to its pull-off in 17 steps instead of 22
+                // (1 + λ/2); larger caps cost corrector iterations instead.
+                max: 2.0 + self.lambda,
                 target_iterations: 7,
+                max_angle: 0.8,
                 max_output_change: 0.3,
                 // A jump to another branch shows in the force; the centre
                 // deflection follows Δ and would cap the steps at 0.3 of it.
@@ -544,6 +547,17 @@ struct PullOffStop {
 }
 
 impl Observer for PullOffStop {
+    /// A fold past a located peak, with less force at both bracketing
+    /// points, cannot be the pull-off and ends the run: not worth locating.
+    fn wants_location(&mut self, kind: &SpecialKind, bracket: [&[f64]; 2]) -> bool {
+        match (kind, self.peak) {
+            (SpecialKind::Fold, Some(peak)) if self.enabled => {
+                bracket.iter().any(|outputs| outputs[0] >= peak)
+            }
+            _ => true,
+        }
+    }
+
     fn on_point(&mut self, point: &BranchPoint, _: &Solution) -> Flow {
         match self.peak {
             Some(peak)
