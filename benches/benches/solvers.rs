@@ -146,9 +146,47 @@ fn macro_curve(c: &mut Criterion) {
     group.finish();
 }
 
+/// Issue #4's targets: one pull-off at λ_E = 1, 𝓡_f = 100 (< 20 ms), and
+/// the 51-point λ_E sweep of Fig 4a (10⁻³ … 10², 𝓡_f = 100) on one core
+/// (< 1 s), each from nothing (homotopy, retraction, fold, refinement).
+fn micro_pull_off(c: &mut Criterion) {
+    use tabor_models::micro::{sweep, MicroProblem, DEFAULT_SPACING};
+    use tabor_models::tabor::Dimensionless;
+    let input = |lambda_e: f64| Dimensionless {
+        lambda_e,
+        lambda_t: f64::INFINITY,
+        lambda_p: f64::INFINITY,
+        rf_bar: 100.0,
+        nu: 0.165,
+    };
+    let mut group = c.benchmark_group("micro_pull_off");
+    group.sample_size(20);
+    group.bench_function("lambda_e_1", |b| {
+        b.iter(|| {
+            MicroProblem::rescaled(Lj39, &input(1.0), DEFAULT_SPACING, Scheme::Collocation)
+                .unwrap()
+                .pull_off(&mut ())
+                .unwrap()
+        })
+    });
+    let inputs: Vec<Dimensionless> = (0..51)
+        .map(|i| input(10f64.powf(-3.0 + 5.0 * i as f64 / 50.0)))
+        .collect();
+    group.sample_size(10);
+    group.bench_function("fig4a_sweep_51_points", |b| {
+        b.iter(|| {
+            sweep(&Lj39, &inputs, DEFAULT_SPACING, Scheme::Collocation, |_| {
+                true
+            })
+            .unwrap()
+        })
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = newton_pieces, bratu_arclength, macro_curve
+    targets = newton_pieces, bratu_arclength, macro_curve, micro_pull_off
 }
 criterion_main!(benches);

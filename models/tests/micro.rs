@@ -326,3 +326,32 @@ fn refined_force_maximum_at_the_base_delta_matches_the_refined_fold() {
         assert!(gap > -1e-12 && gap < 0.1 * pull_off.f_c_error, "{gap:e}");
     }
 }
+
+#[test]
+fn retraction_does_not_jump_branches_at_the_pressurised_split_switch() {
+    // Fig 8a (𝓡_f = 100, R̄_s = 10, 𝒯 = 0.01, P = 1e-6) at λ = 10.3, the
+    // first point on the split geometry: a corrector once converged (in 31
+    // iterations) from a = 4.2 onto a branch with a = 1.6 and the run
+    // reported a jump-out at F = 1.0026. The authors' F_c there is
+    // 1.045602 on their uniform n = 5000 (3e-3 is the Fig 8 tolerance).
+    let input = Dimensionless {
+        lambda_e: 10.82636734,
+        lambda_t: 117.2102298,
+        lambda_p: 2525.21785,
+        rf_bar: 100.0,
+        nu: 0.165,
+    };
+    let problem = MicroProblem::rescaled(Lj39, &input, 0.05, Scheme::Collocation).unwrap();
+    assert_eq!(problem.geometry(), Geometry::Split);
+    let pull_off = problem.pull_off(&mut ()).unwrap();
+    assert_eq!(
+        pull_off.kind,
+        tabor_models::micro::PullOffKind::ForceMaximum
+    );
+    let authors = 1.045602324;
+    assert!(
+        (pull_off.f_c - authors).abs() < 3e-3 * authors,
+        "F_c = {}",
+        pull_off.f_c
+    );
+}

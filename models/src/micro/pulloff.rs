@@ -43,6 +43,10 @@ pub const SPLIT_LAMBDA: f64 = 0.1;
 /// where the contact closes while the disc goes on along the detached branch.
 pub const FULL_SPLIT_LAMBDA: f64 = 10.0;
 
+/// Corrector iterations per retraction step aimed at (chord iterations are
+/// cheap next to a step).
+const TARGET_ITERATIONS: usize = 7;
+
 /// Smallest contact radius the split geometry follows.
 const MIN_CONTACT: f64 = 0.05;
 /// Largest contact radius, as a fraction of 𝓡_f, before the contact line
@@ -357,12 +361,18 @@ impl<L: TractionLaw> MicroProblem<L> {
                 // takes λ_E = 1 to its pull-off in 17 steps instead of 22
                 // (1 + λ/2); larger caps cost corrector iterations instead.
                 max: 2.0 + self.lambda,
-                target_iterations: 7,
+                target_iterations: TARGET_ITERATIONS,
                 max_angle: 0.8,
                 max_output_change: 0.3,
-                // A jump to another branch shows in the force; the centre
-                // deflection follows Δ and would cap the steps at 0.3 of it.
-                guarded_outputs: vec!["force".into()],
+                // A jump to another branch shows in the force or, on the
+                // split geometry, in the contact radius (λ_E = 10.8, λ_T =
+                // 117, λ_p = 2525: a from 4.2 to 1.6 while F moved by 17 %);
+                // the centre deflection follows Δ and would cap the steps at
+                // 0.3 of it.
+                guarded_outputs: match self.geometry() {
+                    Geometry::Disc => vec!["force".into()],
+                    Geometry::Split => vec!["force".into(), "contact_radius".into()],
+                },
                 ..Default::default()
             },
             bounds,
@@ -370,7 +380,12 @@ impl<L: TractionLaw> MicroProblem<L> {
             extrema: vec!["force".into()],
             start_stable: Some(true),
             max_steps: 5000,
-            newton: self.newton.clone(),
+            newton: NewtonOptions {
+                // A corrector that needs more has most likely left the
+                // branch (the case above took 31): halve the step instead.
+                max_iterations: 3 * TARGET_ITERATIONS,
+                ..self.newton.clone()
+            },
             ..Default::default()
         };
         let mut stopper = PullOffStop {
