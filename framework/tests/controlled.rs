@@ -62,22 +62,27 @@ fn slope_driven() -> (BvpProblem<SlopeDriven>, Solution) {
     (problem, start)
 }
 
-#[test]
-fn output_maximum_under_displacement_control_is_the_force_controlled_fold() {
-    let (problem, start) = slope_driven();
-    let options = ContinuationOptions {
-        step: StepControl {
-            initial: 0.2,
-            max: 1.0,
-            ..Default::default()
-        },
+/// Continuation in `s` up to 12 with the force maximum located.
+fn up_to_twelve(step: StepControl) -> ContinuationOptions {
+    ContinuationOptions {
+        step,
         extrema: vec!["force".into()],
         bounds: tabor_framework::continuation::Bounds {
             parameter_max: 12.0,
             ..Default::default()
         },
         ..Default::default()
-    };
+    }
+}
+
+#[test]
+fn output_maximum_under_displacement_control_is_the_force_controlled_fold() {
+    let (problem, start) = slope_driven();
+    let options = up_to_twelve(StepControl {
+        initial: 0.2,
+        max: 1.0,
+        ..Default::default()
+    });
     let branch = Palc.run(&problem, &start, "s", &options, &mut ()).unwrap();
     assert_eq!(
         branch.specials_of(&SpecialKind::Fold).count(),
@@ -136,21 +141,13 @@ fn output_maximum_under_displacement_control_is_the_force_controlled_fold() {
 fn output_change_guard_watches_only_the_guarded_outputs() {
     let (problem, start) = slope_driven();
     let run = |guarded: &[&str]| {
-        let options = ContinuationOptions {
-            step: StepControl {
-                initial: 0.2,
-                max: 5.0,
-                max_output_change: 0.2,
-                guarded_outputs: guarded.iter().map(|g| g.to_string()).collect(),
-                ..Default::default()
-            },
-            extrema: vec!["force".into()],
-            bounds: tabor_framework::continuation::Bounds {
-                parameter_max: 12.0,
-                ..Default::default()
-            },
+        let options = up_to_twelve(StepControl {
+            initial: 0.2,
+            max: 5.0,
+            max_output_change: 0.2,
+            guarded_outputs: guarded.iter().map(|g| g.to_string()).collect(),
             ..Default::default()
-        };
+        });
         Palc.run(&problem, &start, "s", &options, &mut ())
             .map_err(|e| e.to_string())
     };

@@ -191,17 +191,22 @@ fn split_geometry_jacobian_matches_finite_differences() {
     assert!(err < 1e-6, "{err:e}");
 }
 
-/// Pull-offs at λ_E (𝓡_f = 100) on the default split geometry and on the
-/// disc with fine spacing `disc_spacing`: two discretisations of the same
-/// membrane, both converging like h⁴.
-fn split_and_disc(lambda_e: f64, disc_spacing: f64) -> (PullOff, PullOff) {
-    let split = MicroProblem::rescaled(
+/// The problem at λ_E (𝓡_f = 100) on the default mesh (h = 0.05).
+fn at_default_spacing(lambda_e: f64) -> MicroProblem<Lj39> {
+    MicroProblem::rescaled(
         Lj39,
         &dimensionless(lambda_e, 100.0),
         0.05,
         Scheme::Collocation,
     )
-    .unwrap();
+    .unwrap()
+}
+
+/// Pull-offs at λ_E (𝓡_f = 100) on the default split geometry and on the
+/// disc with fine spacing `disc_spacing`: two discretisations of the same
+/// membrane, both converging like h⁴.
+fn split_and_disc(lambda_e: f64, disc_spacing: f64) -> (PullOff, PullOff) {
+    let split = at_default_spacing(lambda_e);
     assert_eq!(split.geometry(), Geometry::Split);
     let disc = split.with_geometry(Geometry::Disc, disc_spacing).unwrap();
     let (fs, fd) = (
@@ -300,13 +305,7 @@ fn refined_force_maximum_at_the_base_delta_matches_the_refined_fold() {
     // stationary); the refined fold itself may differ only at second order
     // in the shift of Δ_c, far below the error estimate, and from above.
     for lambda_e in [1.0, 30.0] {
-        let problem = MicroProblem::rescaled(
-            Lj39,
-            &dimensionless(lambda_e, 100.0),
-            0.05,
-            Scheme::Collocation,
-        )
-        .unwrap();
+        let problem = at_default_spacing(lambda_e);
         let pull_off = problem.pull_off(&mut ()).unwrap();
         let halved = problem.problem.mesh.halved();
         let fold = relocate_extremum(
