@@ -566,9 +566,9 @@ impl Observer for PullOffStop {
     /// points, cannot be the pull-off and ends the run: not worth locating.
     fn wants_location(&mut self, kind: &SpecialKind, bracket: [&[f64]; 2]) -> bool {
         match (kind, self.peak) {
-            (SpecialKind::Fold, Some(peak)) if self.enabled => {
-                bracket.iter().any(|outputs| outputs[0] >= peak)
-            }
+            (SpecialKind::Fold, Some(peak)) if self.enabled => bracket
+                .iter()
+                .any(|outputs| outputs.first().is_none_or(|&force| force >= peak)),
             _ => true,
         }
     }
