@@ -27,9 +27,7 @@ fn pull_off_at_lambda_e_1_matches_converged_reference() {
     // ~1e-9 on F_c = 1.3008954 (shared/reference/README.md, 8 digits quoted).
     const CONVERGED: f64 = 1.3008954;
     const QUOTED: f64 = 5e-8; // half a unit in the last quoted digit
-    let problem =
-        MicroProblem::rescaled(Lj39, &dimensionless(1.0, 100.0), 0.05, Scheme::Collocation)
-            .unwrap();
+    let problem = at_spacing(1.0, 0.05);
     let pull_off = problem.pull_off(&mut ()).unwrap();
     // The default mesh is sized for the 1e-6 relative, not for the
     // reference's eight digits: the estimate must be below that goal and
@@ -47,10 +45,7 @@ fn pull_off_at_lambda_e_1_matches_converged_reference() {
     );
     // On the mesh with h halved the error falls by 2⁴ (fourth order) and
     // meets the reference to its eight digits.
-    let fine = MicroProblem::rescaled(Lj39, &dimensionless(1.0, 100.0), 0.025, Scheme::Collocation)
-        .unwrap()
-        .pull_off(&mut ())
-        .unwrap();
+    let fine = at_spacing(1.0, 0.025).pull_off(&mut ()).unwrap();
     assert!(
         (fine.f_c - CONVERGED).abs() < QUOTED + fine.f_c_error,
         "F_c(h/2) = {} ± {}",
@@ -191,12 +186,12 @@ fn split_geometry_jacobian_matches_finite_differences() {
     assert!(err < 1e-6, "{err:e}");
 }
 
-/// The problem at λ_E (𝓡_f = 100) on the default mesh (h = 0.05).
-fn at_default_spacing(lambda_e: f64) -> MicroProblem<Lj39> {
+/// The problem at λ_E (𝓡_f = 100) with fine spacing `h` (default 0.05).
+fn at_spacing(lambda_e: f64, h: f64) -> MicroProblem<Lj39> {
     MicroProblem::rescaled(
         Lj39,
         &dimensionless(lambda_e, 100.0),
-        0.05,
+        h,
         Scheme::Collocation,
     )
     .unwrap()
@@ -206,7 +201,7 @@ fn at_default_spacing(lambda_e: f64) -> MicroProblem<Lj39> {
 /// disc with fine spacing `disc_spacing`: two discretisations of the same
 /// membrane, both converging like h⁴.
 fn split_and_disc(lambda_e: f64, disc_spacing: f64) -> (PullOff, PullOff) {
-    let split = at_default_spacing(lambda_e);
+    let split = at_spacing(lambda_e, 0.05);
     assert_eq!(split.geometry(), Geometry::Split);
     let disc = split.with_geometry(Geometry::Disc, disc_spacing).unwrap();
     let (fs, fd) = (
@@ -250,13 +245,7 @@ fn split_geometry_mesh_convergence() {
     // interval halved, twice): the differences fall like h⁴ (collocation),
     // and the default's two-mesh error estimate is the size of its true
     // error (against the finest value).
-    let base = MicroProblem::rescaled(
-        Lj39,
-        &dimensionless(100.0, 100.0),
-        0.05,
-        Scheme::Collocation,
-    )
-    .unwrap();
+    let base = at_spacing(100.0, 0.05);
     let mut runs = Vec::new();
     let mut problem = base.clone();
     for _ in 0..3 {
@@ -305,7 +294,7 @@ fn refined_force_maximum_at_the_base_delta_matches_the_refined_fold() {
     // stationary); the refined fold itself may differ only at second order
     // in the shift of Δ_c, far below the error estimate, and from above.
     for lambda_e in [1.0, 30.0] {
-        let problem = at_default_spacing(lambda_e);
+        let problem = at_spacing(lambda_e, 0.05);
         let pull_off = problem.pull_off(&mut ()).unwrap();
         let halved = problem.problem.mesh.halved();
         let fold = relocate_extremum(
