@@ -9,8 +9,6 @@
 //! the cubic Hermite interpolant of `W_p`, and its maximum over `Δ` is found
 //! by golden-section search (it is a smooth one-dimensional maximum).
 
-use tabor_framework::problem::Solution;
-
 use crate::traction::TractionLaw;
 
 /// Rigid flat membrane force `2[U(Δ) − U(Δ + 𝓡_f²/2)]`.
@@ -24,39 +22,55 @@ pub fn rigid_pull_off<L: TractionLaw>(law: &L, rf: f64) -> (f64, f64) {
     maximise(|d| rigid_force(law, d, rf), 0.5, 3.0)
 }
 
-/// Force on the rigid bulge `W_p` (states `W, W'` first in `bulge`) at displacement Δ.
-pub fn bulged_force<L: TractionLaw>(law: &L, bulge: &Solution, delta: f64) -> f64 {
+/// A rigid pressure bulge: the membrane's height `W(R)` at the nodes of a
+/// mesh, stored as `W − reference` (with `reference` near the apex, so
+/// that gaps near the apex are differences of O(1) numbers however high
+/// the bulge stands).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bulge {
+    /// Radii of the nodes, increasing from the centre.
+    pub radius: Vec<f64>,
+    /// `W − reference` at the nodes.
+    pub height: Vec<f64>,
+    /// Slope `W'` at the nodes.
+    pub slope: Vec<f64>,
+    /// The reference level.
+    pub reference: f64,
+}
+
+impl Bulge {
+    /// Apex height `W(0)`.
+    pub fn apex(&self) -> f64 {
+        self.reference + self.height[0]
+    }
+}
+
+/// Force on the rigid bulge at sphere displacement `Δ = reference + offset`.
+pub fn bulged_force<L: TractionLaw>(law: &L, bulge: &Bulge, offset: f64) -> f64 {
     const NODES: [f64; 3] = [-0.774_596_669_241_483_4, 0.0, 0.774_596_669_241_483_4];
     const WEIGHTS: [f64; 3] = [5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0];
-    let x = bulge.mesh.nodes();
-    let m = bulge.states;
+    let (x, w, s) = (&bulge.radius, &bulge.height, &bulge.slope);
     let mut total = 0.0;
     for i in 0..x.len() - 1 {
         let h = x[i + 1] - x[i];
-        let (wa, sa, wb, sb) = (
-            bulge.values[i * m],
-            bulge.values[i * m + 1],
-            bulge.values[(i + 1) * m],
-            bulge.values[(i + 1) * m + 1],
-        );
         for (xi, wq) in NODES.iter().zip(WEIGHTS) {
             let t = 0.5 * (xi + 1.0);
-            let w = (2.0 * t.powi(3) - 3.0 * t * t + 1.0) * wa
-                + (t.powi(3) - 2.0 * t * t + t) * h * sa
-                + (-2.0 * t.powi(3) + 3.0 * t * t) * wb
-                + (t.powi(3) - t * t) * h * sb;
+            let height = (2.0 * t.powi(3) - 3.0 * t * t + 1.0) * w[i]
+                + (t.powi(3) - 2.0 * t * t + t) * h * s[i]
+                + (-2.0 * t.powi(3) + 3.0 * t * t) * w[i + 1]
+                + (t.powi(3) - t * t) * h * s[i + 1];
             let r = x[i] + t * h;
-            total += 0.5 * h * wq * 2.0 * law.traction(delta + 0.5 * r * r - w) * r;
+            total += 0.5 * h * wq * 2.0 * law.traction(offset + 0.5 * r * r - height) * r;
         }
     }
     total
 }
 
-/// Pressurized Bradley pull-off `(F_c, Δ_c)` of the rigid bulge `bulge`
-/// (apex height `bulge.values[0]`).
-pub fn pressurized_pull_off<L: TractionLaw>(law: &L, bulge: &Solution) -> (f64, f64) {
-    let apex = bulge.values[0];
-    maximise(|d| bulged_force(law, bulge, d), apex + 0.5, apex + 3.0)
+/// Pressurized Bradley pull-off `(F_c, Δ_c)` of the rigid bulge `bulge`.
+pub fn pressurized_pull_off<L: TractionLaw>(law: &L, bulge: &Bulge) -> (f64, f64) {
+    let apex = bulge.height[0];
+    let (f_c, offset) = maximise(|d| bulged_force(law, bulge, d), apex + 0.5, apex + 3.0);
+    (f_c, bulge.reference + offset)
 }
 
 /// Golden-section maximisation of a unimodal `f` on `[a, b]`, to 1e-12 in the argument.

@@ -25,7 +25,8 @@ fn bulge(nu: f64, pressure: f64, pretension: f64, intervals: usize) -> f64 {
     let mut problem = BvpProblem::new(model, Scheme::Collocation, mesh).unwrap();
     solve_from_flat(&mut problem, &NewtonOptions::default())
         .unwrap()
-        .values[0]
+        .output("w_center")
+        .unwrap()
 }
 
 #[test]

@@ -244,7 +244,7 @@ pub struct CurvePoint {
 /// [`JobError`] for bad input or a failed continuation.
 pub fn curve(input: &Input, h_max: Option<f64>) -> Result<Vec<CurvePoint>, JobError> {
     let problem = input.problem()?.for_whole_branch(DEFAULT_SPACING)?;
-    let w_c = problem.bulge_height()?;
+    let w_c = problem.bulge_height();
     let retraction = problem.retraction(h_max.map(|h| h + 1.0 + w_c), false, &mut ())?;
     Ok(retraction
         .branch

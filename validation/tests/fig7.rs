@@ -36,14 +36,14 @@ fn fig7_pressure_subset() {
             nu: 0.165,
         };
         let problem = MicroProblem::rescaled(Lj39, &d, 0.05, Scheme::Collocation).unwrap();
-        let bulge = problem.bulge().unwrap().unwrap();
-        let w = bulge.values[0];
+        let bulge = problem.bulge.clone().unwrap();
+        let w = bulge.apex;
         assert!(
             (w - wc[i]).abs() / wc[i] < 1e-4,
             "lambda_p = {target}: W_c {w} vs {}",
             wc[i]
         );
-        let (bradley, _) = pressurized_pull_off(&Lj39, &bulge);
+        let (bradley, _) = pressurized_pull_off(&Lj39, &bulge.shape);
         let rel_b = (bradley - fpb[i]).abs() / fpb[i];
         let pull_off = problem.pull_off(&mut ()).unwrap();
         let rel = (pull_off.f_c - fc[i]).abs() / fc[i];

@@ -12,17 +12,18 @@ use tabor_framework::Scalar;
 use super::model::param;
 use crate::traction::TractionLaw;
 
-/// Gap `G = Δ + R²/2 − W`.
+/// Gap `G = R²/2 − V` with `V = W − Δ` the membrane height below the
+/// sphere's apex.
 #[inline]
-pub fn gap<D, X>(r: X, w: D, delta: D) -> D
+pub fn gap<D, X>(r: X, v: D) -> D
 where
     D: Scalar + Add<X, Output = D>,
     X: Copy + Mul<Output = X> + Mul<f64, Output = X>,
 {
-    delta - w + r * r * 0.5
+    -v + r * r * 0.5
 }
 
-/// `dy/dR` of `y = (W, W', N, N')` at radius `r`, and the force and
+/// `dy/dR` of `y = (V, W', N, N')` at radius `r`, and the force and
 /// adhesion-energy integrands `q = (2 t(G) R, 2 U(G) R)` per unit radius,
 /// with the traction law evaluated once for both; `centre` selects the
 /// regular limit at `R = 0` (see the module docs of `model`).
@@ -33,8 +34,8 @@ where
     D: Scalar + Add<X, Output = D> + Mul<X, Output = D> + Div<X, Output = D>,
     X: Copy + Mul<Output = X> + Mul<f64, Output = X>,
 {
-    let (w, dw, n, dn) = (y[0], y[1], y[2], y[3]);
-    let g = gap(r, w, p[param::DELTA]);
+    let (v, dw, n, dn) = (y[0], y[1], y[2], y[3]);
+    let g = gap(r, v);
     let t = law.traction(g);
     let load = p[param::PRESSURE] + p[param::ADHESION] * t;
     let c = p[param::COMPATIBILITY];

@@ -19,19 +19,33 @@ pub const DEFAULT_SPACING: f64 = 0.05;
 /// λ below which the fine spacing widens (up to `2h` at a quarter of it).
 const BRADLEY_LAMBDA: f64 = 0.1;
 
-/// The mesh for membrane radius `rf`, Tabor parameter `lambda` and fine spacing `h`.
+/// The mesh for membrane radius `rf`, Tabor parameter `lambda`, fine
+/// spacing `h` and apex curvature `curvature` of a pressure bulge
+/// (relative to the sphere's; 0 without pressure).
+///
+/// A bulge of curvature κ narrows the zone where the sphere acts by
+/// `1/√(1 + κ)` (the gap grows like `(1 + κ) R²/2`), so the fine zone and
+/// its spacing shrink by that factor.
 ///
 /// # Errors
 /// [`MeshError`] for non-positive or non-finite input.
-pub fn micro_mesh(rf: f64, lambda: f64, h: f64) -> Result<Mesh, MeshError> {
-    if !(rf > 0.0 && h > 0.0 && lambda > 0.0 && rf.is_finite() && lambda.is_finite()) {
+pub fn micro_mesh(rf: f64, lambda: f64, h: f64, curvature: f64) -> Result<Mesh, MeshError> {
+    if !(rf > 0.0
+        && h > 0.0
+        && lambda > 0.0
+        && rf.is_finite()
+        && lambda.is_finite()
+        && curvature >= 0.0
+        && curvature.is_finite())
+    {
         return Err(MeshError::Grading {
             focus: rf,
             ratio: h,
         });
     }
-    let h = h * (BRADLEY_LAMBDA / lambda).sqrt().clamp(1.0, 2.0);
-    let fine_end = (2.0 * lambda.sqrt() + 8.0).min(rf);
+    let narrowing = (1.0 + curvature).sqrt().recip();
+    let h = h * (BRADLEY_LAMBDA / lambda).sqrt().clamp(1.0, 2.0) * narrowing;
+    let fine_end = ((2.0 * lambda.sqrt() + 8.0) * narrowing).min(rf);
     let fine = (fine_end / h).ceil().max(1.0) as usize;
     let mut nodes: Vec<f64> = (0..=fine)
         .map(|i| fine_end * i as f64 / fine as f64)

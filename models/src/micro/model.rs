@@ -1,13 +1,20 @@
 //! The Greenwood-type membrane model (paper eqs 4.8–4.13) as a [`Model`].
 //!
-//! States `y = (W, W', N, N')` with `N = Ψ/R` the radial stress resultant,
-//! which is regular at the centre where the Airy function `Ψ` vanishes:
+//! States `y = (V, W', N, N')` with `V = W − Δ` the membrane's height
+//! measured from the sphere's apex and `N = Ψ/R` the radial stress
+//! resultant, which is regular at the centre where the Airy function `Ψ`
+//! vanishes:
 //!
 //! ```text
-//! W'' = −W'/R − N'W'/N − q/N,     q = p + a·t(G),   G = Δ + R²/2 − W,
+//! W'' = −W'/R − N'W'/N − q/N,     q = p + a·t(G),   G = R²/2 − V,
 //! N'' = −3N'/R − c·W'²/(2R²),
-//! W'(0) = 0,  N'(0) = 0,  W(𝓡_f) = 0,  (1−ν)N + 𝓡_f N' = (1−ν)(T + h)  at 𝓡_f,
+//! W'(0) = 0,  N'(0) = 0,  V(𝓡_f) = −Δ,  (1−ν)N + 𝓡_f N' = (1−ν)(T + h)  at 𝓡_f,
 //! ```
+//!
+//! The gap is a difference of O(1) numbers even where the membrane and the
+//! sphere are far above the clamp (a pressure bulge of 10⁶ z0): with `W`
+//! as the state it would be `Δ − W` of two such heights, and Newton's
+//! relative tolerance on `W` alone would blur the gap by 10⁻³.
 //!
 //! (the first line is (4.8)/(B1) with `Φ = R N`, the second (4.9)/(B2)
 //! divided by `R²`). At `R = 0` the model returns the regular limits
@@ -83,20 +90,23 @@ impl<L: TractionLaw> Micro<L> {
         let x = solution.mesh.nodes();
         let m = solution.values.len() / x.len();
         let at = |i: usize, j: usize| solution.values[i * m + j];
+        // W = V + Δ.
+        let delta = solution.params[param::DELTA];
+        let w = |i: usize, j: usize| at(i, j) + delta;
         match self.geometry {
-            Geometry::Disc => x.iter().enumerate().map(|(i, &r)| (r, at(i, 0))).collect(),
+            Geometry::Disc => x.iter().enumerate().map(|(i, &r)| (r, w(i, 0))).collect(),
             Geometry::Split => {
                 let a = solution.params[param::CONTACT];
                 let inside = x
                     .iter()
                     .enumerate()
-                    .map(|(i, &xi)| (split::inner(xi, a).0, at(i, 0)));
+                    .map(|(i, &xi)| (split::inner(xi, a).0, w(i, 0)));
                 let outside = x
                     .iter()
                     .enumerate()
                     .rev()
                     .skip(1)
-                    .map(|(i, &xi)| (split::outer(xi, a, self.rf).0, at(i, 4)));
+                    .map(|(i, &xi)| (split::outer(xi, a, self.rf).0, w(i, 4)));
                 inside.chain(outside).collect()
             }
         }
@@ -171,7 +181,7 @@ impl<L: TractionLaw> Model for Micro<L> {
         };
         res[0] = centre[1];
         res[1] = centre[3];
-        res[2] = edge[0];
+        res[2] = edge[0] + p[param::DELTA];
         res[3] = one_minus_nu * edge[2] + edge[3] * self.rf - one_minus_nu * tension;
         if self.geometry == Geometry::Split {
             for j in 0..4 {
@@ -181,7 +191,7 @@ impl<L: TractionLaw> Model for Micro<L> {
     }
 
     fn state_names(&self) -> Vec<String> {
-        let names = ["W", "dW", "N", "dN"];
+        let names = ["V", "dW", "N", "dN"];
         match self.geometry {
             Geometry::Disc => names.map(String::from).to_vec(),
             Geometry::Split => names
@@ -212,12 +222,12 @@ impl<L: TractionLaw> Model for Micro<L> {
     fn output<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], integrals: &[D], o: &mut [D]) {
         o[0] = integrals[0];
         o[1] = integrals[1];
-        o[2] = ya[0];
-        o[3] = p[param::DELTA] - ya[0];
+        o[2] = ya[0] + p[param::DELTA];
+        o[3] = -ya[0];
         if self.geometry == Geometry::Split {
             let a = p[param::CONTACT];
             o[4] = a;
-            o[5] = p[param::DELTA] + a * a * 0.5 - yb[0];
+            o[5] = a * a * 0.5 - yb[0];
         }
     }
 }

@@ -54,7 +54,9 @@ pub fn solve_from_flat<L: TractionLaw>(
         problem.set("contact", (2.0 * depth).sqrt())?;
     }
     problem.set("homotopy", s0)?;
-    let flat = move |_r: f64| [0.0, 0.0, tension + h0, 0.0].repeat(sides);
+    // The flat membrane W = 0, i.e. V = −Δ.
+    let delta = values[param::DELTA];
+    let flat = move |_r: f64| [-delta, 0.0, tension + h0, 0.0].repeat(sides);
     let mut solution = problem.solve(&Guess::Function(&flat), options)?;
     let (mut s, mut step) = (s0, STEP);
     while s > 0.0 {

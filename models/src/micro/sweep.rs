@@ -8,7 +8,8 @@ use tabor_framework::continuation::fold::LocatedFold;
 use tabor_framework::prelude::*;
 
 use super::model::param;
-use super::pulloff::{MicroProblem, PullOff, PullOffKind};
+use super::problem::MicroProblem;
+use super::pulloff::{PullOff, PullOffKind};
 use crate::error::ModelError;
 use crate::tabor::Dimensionless;
 use crate::traction::TractionLaw;
@@ -61,7 +62,7 @@ pub fn sweep<L: TractionLaw>(
                 )
                 .ok()?;
                 pieces.after(deepest);
-                let w_c = problem.bulge_height().ok()?;
+                let w_c = problem.bulge_height();
                 problem.finish_pull_off(fold, kind, w_c, 0).ok()
             });
         let (pull_off, warm) = match warm {

@@ -1,0 +1,218 @@
+//! A micro-model problem: the membrane BVP built from dimensionless or
+//! five-parameter input, on the geometry and mesh that suit its λ, with the
+//! pressure bulge it starts from.
+
+use tabor_framework::prelude::*;
+
+use super::bulge::{solve_bulge, BulgeState};
+use super::mesh::micro_mesh;
+use super::model::{param, Geometry, Micro};
+use super::split::{cut_gap, split_mesh};
+use crate::error::{check_non_negative, check_positive, ModelError};
+use crate::tabor::{check_nu, combined_lambda, Dimensionless};
+use crate::traction::TractionLaw;
+
+/// Displacement below contact at which retraction starts (`H = −0.2`).
+pub const START_OFFSET: f64 = 0.8;
+
+/// Combined λ from which the contact line of an unpressurised membrane is
+/// tracked by the split geometry. Below it (the Bradley-like regime) the
+/// disc's fixed mesh serves. From it on the two agree in F_c within their
+/// error estimates (a few 1e-8 at λ_E = 0.1 … 10, see the tests), and the
+/// split geometry, which never crosses a node, takes a half to a quarter of
+/// the time.
+pub const SPLIT_LAMBDA: f64 = 0.1;
+
+/// Combined λ from which every run uses the split geometry. Below it two
+/// kinds stay on the disc: membranes under pressure, whose bulge can be far
+/// more curved than the sphere (the split start then fails, e.g. at
+/// λ_E = 1000, λ_p = 1), and whole branches
+/// ([`MicroProblem::for_whole_branch`]), since the split geometry ends
+/// where the contact closes while the disc goes on along the detached branch.
+pub const FULL_SPLIT_LAMBDA: f64 = 10.0;
+
+/// A micro-model problem ready for retraction runs.
+#[derive(Clone, Debug)]
+pub struct MicroProblem<L: TractionLaw> {
+    /// The BVP (parameters as in [`param`]).
+    pub problem: BvpProblem<Micro<L>>,
+    /// The combined Tabor parameter λ (4.18).
+    pub lambda: f64,
+    /// Newton options for every solve.
+    pub newton: NewtonOptions,
+    /// The pressure bulge (`None` without pressure).
+    pub bulge: Option<BulgeState>,
+}
+
+impl<L: TractionLaw> MicroProblem<L> {
+    /// The rescaled problem of Appendix B from dimensionless inputs.
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for inputs out of range.
+    pub fn rescaled(
+        law: L,
+        d: &Dimensionless,
+        spacing: f64,
+        scheme: Scheme,
+    ) -> Result<Self, ModelError> {
+        d.validate()?;
+        check_positive("spacing", spacing)?;
+        let l2 = d.lambda_e * d.lambda_e;
+        let start = [l2, d.t_psi(), d.p_psi(), START_OFFSET, d.nu, 1.0, 0.0];
+        Self::build(law, d.rf_bar, start, d.lambda(), spacing, scheme)
+    }
+
+    /// The five-parameter problem (4.7)–(4.13): Γ, 𝓡_s, 𝓡_f, P, 𝒯_pre.
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for inputs out of range.
+    #[allow(clippy::too_many_arguments)]
+    pub fn five_parameter(
+        law: L,
+        gamma: f64,
+        rs_bar: f64,
+        rf_bar: f64,
+        pressure: f64,
+        t_pre: f64,
+        nu: f64,
+        spacing: f64,
+        scheme: Scheme,
+    ) -> Result<Self, ModelError> {
+        check_positive("gamma", gamma)?;
+        check_positive("rs_bar", rs_bar)?;
+        check_positive("rf_bar", rf_bar)?;
+        check_non_negative("pressure", pressure)?;
+        check_non_negative("t_pre", t_pre)?;
+        check_nu(nu)?;
+        let rs2 = rs_bar * rs_bar;
+        let lambda_e = gamma.sqrt() * rs2;
+        let lambda_t = gamma * rs2 / t_pre;
+        let lambda_p = gamma * rs_bar.powf(8.0 / 3.0) / (pressure * rf_bar).powf(2.0 / 3.0);
+        let start = [
+            gamma * rs2,
+            t_pre,
+            pressure,
+            START_OFFSET,
+            nu,
+            1.0 / rs2,
+            0.0,
+        ];
+        Self::build(
+            law,
+            rf_bar,
+            start,
+            combined_lambda(lambda_e, lambda_t, lambda_p),
+            spacing,
+            scheme,
+        )
+    }
+
+    fn build(
+        law: L,
+        rf: f64,
+        start: [f64; 7],
+        lambda: f64,
+        spacing: f64,
+        scheme: Scheme,
+    ) -> Result<Self, ModelError> {
+        let split_from = if start[param::PRESSURE] == 0.0 {
+            SPLIT_LAMBDA
+        } else {
+            FULL_SPLIT_LAMBDA
+        };
+        let geometry = if lambda >= split_from {
+            Geometry::Split
+        } else {
+            Geometry::Disc
+        };
+        let mut all = [0.0; 8];
+        all[..7].copy_from_slice(&start);
+        let model = Micro {
+            law,
+            rf,
+            start: all,
+            geometry,
+        };
+        let bulge = solve_bulge(&model, lambda, &NewtonOptions::default())?;
+        Self::assemble(model, lambda, spacing, scheme, bulge)
+    }
+
+    fn assemble(
+        model: Micro<L>,
+        lambda: f64,
+        spacing: f64,
+        scheme: Scheme,
+        bulge: Option<BulgeState>,
+    ) -> Result<Self, ModelError> {
+        let curvature = bulge.as_ref().map_or(0.0, |b| b.curvature);
+        let mesh = match model.geometry {
+            Geometry::Disc => micro_mesh(model.rf, lambda, spacing, curvature),
+            Geometry::Split => split_mesh(lambda, spacing),
+        }
+        .map_err(tabor_framework::error::SetupError::from)?;
+        let split = model.geometry == Geometry::Split;
+        let mut problem = BvpProblem::new(model, scheme, mesh)?;
+        let newton = NewtonOptions::default();
+        if split {
+            problem.prescribe("contact_gap", cut_gap())?;
+            problem.free("contact")?;
+        }
+        let mut bulge = bulge;
+        if let (Some(b), false) = (bulge.as_mut(), split) {
+            // The apex on this very mesh, so that Δ = W_c + 1 is contact on it.
+            b.apex = b.apex_on(&problem, &newton)?;
+        }
+        Ok(Self {
+            problem,
+            lambda,
+            newton,
+            bulge,
+        })
+    }
+
+    /// The same problem in another [`Geometry`] with fine spacing `spacing`
+    /// (the default choice: see [`SPLIT_LAMBDA`] and [`FULL_SPLIT_LAMBDA`]).
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for a bad spacing.
+    pub fn with_geometry(&self, geometry: Geometry, spacing: f64) -> Result<Self, ModelError> {
+        check_positive("spacing", spacing)?;
+        let mut model = self.problem.model().inner.clone();
+        model.geometry = geometry;
+        model
+            .start
+            .copy_from_slice(&self.problem.parameter_values()[..8]);
+        Self::assemble(
+            model,
+            self.lambda,
+            spacing,
+            self.problem.scheme,
+            self.bulge.clone(),
+        )
+    }
+
+    /// This problem laid out to follow a whole branch past pull-off (fine
+    /// spacing `spacing` if the layout changes): the disc below
+    /// λ = [`FULL_SPLIT_LAMBDA`], else as it is.
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for a bad spacing.
+    pub fn for_whole_branch(&self, spacing: f64) -> Result<Self, ModelError> {
+        if self.geometry() == Geometry::Split && self.lambda < FULL_SPLIT_LAMBDA {
+            self.with_geometry(Geometry::Disc, spacing)
+        } else {
+            Ok(self.clone())
+        }
+    }
+
+    /// Apex height `W_c` of the membrane bulged by pressure alone (adhesion
+    /// off); 0 without pressure.
+    pub fn bulge_height(&self) -> f64 {
+        self.bulge.as_ref().map_or(0.0, |b| b.apex)
+    }
+
+    /// The layout in use.
+    pub fn geometry(&self) -> Geometry {
+        self.problem.model().inner.geometry
+    }
+}

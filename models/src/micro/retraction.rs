@@ -1,0 +1,206 @@
+//! The retraction branch: the sphere starts pressed in (`H = Δ − 1 − W_c =
+//! −0.2`, as in the authors' runs) with the membrane attached and retracts;
+//! pseudo-arclength continuation in `Δ` follows the branch through its folds
+//! (jump-out and jump-in of a displacement-controlled test), with stability
+//! flags, and locates the force maxima on the way.
+
+use tabor_framework::continuation::{Bounds, ContinuationError, Direction, StepControl};
+use tabor_framework::prelude::*;
+
+use super::model::Geometry;
+use super::problem::{MicroProblem, START_OFFSET};
+use super::start::solve_from_flat;
+use crate::error::ModelError;
+use crate::traction::TractionLaw;
+
+/// Corrector iterations per retraction step aimed at (chord iterations are
+/// cheap next to a step).
+const TARGET_ITERATIONS: usize = 7;
+
+/// Smallest contact radius the split geometry follows.
+const MIN_CONTACT: f64 = 0.05;
+
+/// A computed retraction branch.
+#[derive(Clone, Debug)]
+pub struct Retraction {
+    /// The branch in `delta`; outputs as in [`Micro`].
+    pub branch: Branch,
+    /// Apex height of the pressure-only bulge (0 without pressure); `H = Δ − 1 − W_c`.
+    pub w_c: f64,
+    /// Direction in which the branch was traced (decreasing: approached
+    /// from far, see [`MicroProblem::retraction`]).
+    pub direction: Direction,
+}
+
+impl<L: TractionLaw> MicroProblem<L> {
+    /// The attached state at `Δ = delta`.
+    ///
+    /// # Errors
+    /// [`ModelError::Solve`] if the homotopy fails.
+    pub fn attached(&self, delta: f64) -> Result<Solution, ModelError> {
+        let mut problem = self.problem.clone();
+        problem.set("delta", delta)?;
+        solve_from_flat(&mut problem, &self.newton)
+    }
+
+    /// The force–displacement branch through the pull-off: retraction from
+    /// `H = −0.2` up to `Δ = delta_max`, or (with `stop_after_pull_off`) until
+    /// the force has passed its maximum on a stable segment and dropped below
+    /// 90 % of it or the branch has folded (jump-out).
+    ///
+    /// When the pressed-in attached state cannot be reached by the tension
+    /// homotopy (strong adhesion: the path folds), the branch is traced the
+    /// other way, as the authors' approach: from the weakly loaded membrane at
+    /// `Δ = W_c + 10λ + 40`, down through jump-in and jump-out onto the
+    /// attached branch; points then come in order of decreasing `Δ`.
+    ///
+    /// # Errors
+    /// [`ModelError`] with the branch so far if the continuation fails.
+    pub fn retraction<O: Observer>(
+        &self,
+        delta_max: Option<f64>,
+        stop_after_pull_off: bool,
+        observer: &mut O,
+    ) -> Result<Retraction, ModelError> {
+        let w_c = self.bulge_height();
+        let near = match self.geometry() {
+            Geometry::Disc => w_c + START_OFFSET,
+            // The flat start of the homotopy must touch the cut gap.
+            Geometry::Split => (w_c + START_OFFSET).min(START_OFFSET),
+        };
+        let far = w_c + 10.0 * self.lambda + 40.0;
+        let (start, direction, bounds) = match self.attached(near) {
+            Ok(start) => (
+                start,
+                Direction::Increasing,
+                Bounds {
+                    parameter_max: delta_max.unwrap_or(w_c + 40.0 * self.lambda + 60.0),
+                    outputs: match self.geometry() {
+                        Geometry::Disc => Vec::new(),
+                        // The cut degenerates as the contact closes.
+                        Geometry::Split => {
+                            vec![("contact_radius".into(), MIN_CONTACT, f64::INFINITY)]
+                        }
+                    },
+                    ..Default::default()
+                },
+            ),
+            Err(e) if self.geometry() == Geometry::Split => return Err(e),
+            Err(_) => (
+                self.attached(delta_max.unwrap_or(far).max(far))?,
+                Direction::Decreasing,
+                Bounds {
+                    parameter_min: near,
+                    ..Default::default()
+                },
+            ),
+        };
+        let options = ContinuationOptions {
+            step: StepControl {
+                initial: 0.05,
+                // Binding only at small λ, where the branch is gentle: 2 + λ
+                // takes λ_E = 1 to its pull-off in 17 steps instead of 22
+                // (1 + λ/2); larger caps cost corrector iterations instead.
+                max: 2.0 + self.lambda,
+                target_iterations: TARGET_ITERATIONS,
+                max_angle: 0.8,
+                max_output_change: 0.3,
+                // A jump to another branch shows in the force or, on the
+                // split geometry, in the contact radius (λ_E = 10.8, λ_T =
+                // 117, λ_p = 2525: a from 4.2 to 1.6 while F moved by 17 %);
+                // the centre deflection follows Δ and would cap the steps at
+                // 0.3 of it.
+                guarded_outputs: match self.geometry() {
+                    Geometry::Disc => vec!["force".into()],
+                    Geometry::Split => vec!["force".into(), "contact_radius".into()],
+                },
+                ..Default::default()
+            },
+            bounds,
+            direction,
+            extrema: vec!["force".into()],
+            start_stable: Some(true),
+            max_steps: 5000,
+            newton: NewtonOptions {
+                // A corrector that needs more has most likely left the
+                // branch (the case above took 31): halve the step instead.
+                max_iterations: 3 * TARGET_ITERATIONS,
+                ..self.newton.clone()
+            },
+            ..Default::default()
+        };
+        let mut stopper = PullOffStop {
+            enabled: stop_after_pull_off,
+            direction,
+            peak: None,
+            folded_after_peak: false,
+        };
+        let mut both = (&mut stopper, observer);
+        let branch = Palc
+            .run(&self.problem, &start, "delta", &options, &mut both)
+            .map_err(|e: ContinuationError| ModelError::Continuation(Box::new(e)))?;
+        Ok(Retraction {
+            branch,
+            w_c,
+            direction,
+        })
+    }
+}
+
+/// Stops a branch once the pull-off is behind it: a force maximum located on
+/// a stable segment, then the force below 90 % of it or a fold; or, when
+/// retracting, the jump-out fold that ends the attached segment.
+struct PullOffStop {
+    enabled: bool,
+    direction: Direction,
+    peak: Option<f64>,
+    folded_after_peak: bool,
+}
+
+impl Observer for PullOffStop {
+    /// A fold past a located peak, with less force at both bracketing
+    /// points, cannot be the pull-off and ends the run: not worth locating.
+    fn wants_location(&mut self, kind: &SpecialKind, bracket: [&[f64]; 2]) -> bool {
+        match (kind, self.peak) {
+            (SpecialKind::Fold, Some(peak)) if self.enabled => bracket
+                .iter()
+                .any(|outputs| outputs.first().is_none_or(|&force| force >= peak)),
+            _ => true,
+        }
+    }
+
+    fn on_point(&mut self, point: &BranchPoint, _: &Solution) -> Flow {
+        match self.peak {
+            Some(peak)
+                if self.enabled && (self.folded_after_peak || point.outputs[0] < 0.9 * peak) =>
+            {
+                Flow::Stop
+            }
+            _ => Flow::Continue,
+        }
+    }
+
+    fn on_special(&mut self, special: &SpecialPoint) {
+        match &special.kind {
+            SpecialKind::OutputExtremum { output }
+                if output == "force" && special.stable_before == Some(true) =>
+            {
+                self.peak = Some(
+                    self.peak
+                        .unwrap_or(f64::NEG_INFINITY)
+                        .max(special.outputs[0]),
+                );
+            }
+            SpecialKind::Fold
+                if self.direction == Direction::Increasing
+                    && special.stable_before == Some(true) =>
+            {
+                let f = special.outputs[0];
+                self.peak = Some(self.peak.unwrap_or(f64::NEG_INFINITY).max(f));
+                self.folded_after_peak = true;
+            }
+            SpecialKind::Fold if self.peak.is_some() => self.folded_after_peak = true,
+            _ => {}
+        }
+    }
+}
