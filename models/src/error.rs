@@ -5,7 +5,6 @@ use thiserror::Error;
 
 /// A parameter outside the range where a model holds.
 #[derive(Debug, Clone, PartialEq, Error)]
-#[error("{name} = {value} is outside {range}")]
 pub struct ParameterError {
     /// Parameter name as the user wrote it.
     pub name: String,
@@ -13,6 +12,21 @@ pub struct ParameterError {
     pub value: f64,
     /// The allowed range.
     pub range: String,
+}
+
+/// `name = value is outside range`, the value in exponent notation when it
+/// is very large or very small (`1e308`, not 309 digits; `1e-308`): plain
+/// for zero, non-finite values and 1e-4 ≤ |value| < 1e15 (at most 15
+/// integer digits, about what an f64 carries).
+impl std::fmt::Display for ParameterError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let (name, v, range) = (&self.name, self.value, &self.range);
+        if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&v.abs()) {
+            write!(f, "{name} = {v} is outside {range}")
+        } else {
+            write!(f, "{name} = {v:e} is outside {range}")
+        }
+    }
 }
 
 impl ParameterError {

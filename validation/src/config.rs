@@ -2,10 +2,14 @@
 //! explicit units (`et = "340 N/m"`, `rs = "400 nm"`, `p = "2 kPa"`), or
 //! dimensionless (`lambda_e`, `rf_bar`, …), and an optional sweep.
 
-use serde::Deserialize;
-use tabor_models::tabor::SiInput;
+use std::path::Path;
 
+use serde::Deserialize;
+
+use crate::input::{Naming, RawInput};
+use crate::print;
 use crate::run::{Input, JobError, Swept};
+use crate::sweep::checked_sweep_job;
 
 /// The commented template printed by `tabor example-config`.
 pub const EXAMPLE: &str = r#"# tabor configuration. Quantities carry units; give either the SI block
@@ -39,13 +43,13 @@ nu = 0.165            # Poisson ratio (optional, graphene)
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Config {
-    et: Option<String>,
-    gamma: Option<String>,
-    rs: Option<String>,
-    rf: Option<String>,
-    z0: Option<String>,
-    t_pre: Option<String>,
-    p: Option<String>,
+    et: Option<Quantity>,
+    gamma: Option<Quantity>,
+    rs: Option<Quantity>,
+    rf: Option<Quantity>,
+    z0: Option<Quantity>,
+    t_pre: Option<Quantity>,
+    p: Option<Quantity>,
     nu: Option<f64>,
     lambda_e: Option<f64>,
     lambda_t: Option<f64>,
@@ -53,6 +57,27 @@ pub struct Config {
     rf_bar: Option<f64>,
     /// Optional sweep.
     pub sweep: Option<SweepConfig>,
+}
+
+/// The text of a quantity with its unit (`"340 N/m"`); anything else is
+/// refused while parsing, with an example in the message.
+#[derive(Debug)]
+struct Quantity(String);
+
+impl<'de> Deserialize<'de> for Quantity {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Text;
+        impl serde::de::Visitor<'_> for Text {
+            type Value = Quantity;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("a quantity string such as \"340 N/m\"")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Quantity, E> {
+                Ok(Quantity(v.to_string()))
+            }
+        }
+        d.deserialize_str(Text)
+    }
 }
 
 /// The `[sweep]` table.
@@ -119,57 +144,87 @@ pub fn quantity(name: &str, text: &str, units: &[(&str, f64)]) -> Result<f64, Jo
     Ok(value * factor)
 }
 
+/// A TOML error as `FILE line L: KEY: message`, with serde's
+/// "invalid type: integer `340`, expected a string" turned round into
+/// "expected a string, found integer 340".
+fn parse_error(path: &std::path::Path, text: &str, e: &toml::de::Error) -> String {
+    let mut message = e.message().trim().to_string();
+    if let Some(rest) = message
+        .strip_prefix("invalid type: ")
+        .or_else(|| message.strip_prefix("invalid value: "))
+    {
+        if let Some((found, expected)) = rest.split_once(", expected ") {
+            let expected = match expected {
+                "f64" => "a number",
+                "usize" => "a whole number",
+                other => other,
+            };
+            message = format!("expected {expected}, found {}", found.replace('`', ""));
+        }
+    }
+    let Some(span) = e.span() else {
+        return format!("{}: {message}", path.display());
+    };
+    let start = span.start.min(text.len());
+    let line = text[..start].matches('\n').count() + 1;
+    let line_start = text[..start].rfind('\n').map_or(0, |k| k + 1);
+    let line_text = text[line_start..].lines().next().unwrap_or("");
+    let key = line_text
+        .split_once('=')
+        .map(|(k, _)| k.trim().to_string())
+        .filter(|k| !k.is_empty() && !k.starts_with('[') && !message.contains(&format!("`{k}`")));
+    // The table the line belongs to, from the last header above it.
+    let table = text[..line_start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('[') && l.ends_with(']'))
+        .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+    match (key, table) {
+        (Some(k), Some(t)) => format!("{} line {line}: {t}.{k}: {message}", path.display()),
+        (Some(k), None) => format!("{} line {line}: {k}: {message}", path.display()),
+        (None, _) => format!("{} line {line}: {message}", path.display()),
+    }
+}
+
 impl Config {
     /// Read and parse a file.
     ///
     /// # Errors
-    /// [`JobError::Input`] for an unreadable file or malformed TOML.
+    /// [`JobError::Input`] for an unreadable file or malformed TOML (naming
+    /// the line and the key).
     pub fn read(path: &std::path::Path) -> Result<Self, JobError> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| JobError::Input(format!("{}: {e}", path.display())))?;
-        toml::from_str(&text)
-            .map_err(|e| JobError::Input(format!("{}: {}", path.display(), e.message())))
+        toml::from_str(&text).map_err(|e| JobError::Input(parse_error(path, &text, &e)))
     }
 
-    /// The job input.
+    /// The job input (for the sweep, if the file has one).
     ///
     /// # Errors
-    /// [`JobError::Input`] for a missing field, a bad unit or a value out of range.
+    /// [`JobError::Input`] for a missing or conflicting key, a bad unit or
+    /// an unknown sweep parameter, [`JobError::Parameter`] under its key's
+    /// name for a value out of range.
     pub fn input(&self) -> Result<Input, JobError> {
-        let nu = self.nu.unwrap_or(0.165);
-        if let Some(lambda_e) = self.lambda_e {
-            let si = [&self.et, &self.gamma, &self.rs, &self.rf, &self.z0];
-            return Input::from_lambdas(
-                lambda_e,
-                self.lambda_t,
-                self.lambda_p,
-                self.rf_bar,
-                nu,
-                ("rf_bar", "lambda_e"),
-                si.iter().any(|v| v.is_some()),
-            );
-        }
-        let need =
-            |v: &Option<String>, name: &str, units: &[(&str, f64)]| -> Result<f64, JobError> {
-                let text = v.as_deref().ok_or_else(|| {
-                    JobError::Input(format!("{name} is required (or give lambda_e and rf_bar)"))
-                })?;
-                quantity(name, text, units)
-            };
-        let optional =
-            |v: &Option<String>, name: &str, units: &[(&str, f64)]| -> Result<f64, JobError> {
-                v.as_deref().map_or(Ok(0.0), |t| quantity(name, t, units))
-            };
-        Input::from_si(SiInput {
-            et: need(&self.et, "et", TENSION)?,
-            gamma: need(&self.gamma, "gamma", TENSION)?,
-            rs: need(&self.rs, "rs", LENGTH)?,
-            rf: need(&self.rf, "rf", LENGTH)?,
-            z0: need(&self.z0, "z0", LENGTH)?,
-            t_pre: optional(&self.t_pre, "t_pre", TENSION)?,
-            p: optional(&self.p, "p", PRESSURE)?,
-            nu,
-        })
+        let swept = self.sweep.as_ref().map(SweepConfig::swept).transpose()?;
+        let q = |v: &Option<Quantity>, name: &str, units: &[(&str, f64)]| {
+            v.as_ref().map(|t| quantity(name, &t.0, units)).transpose()
+        };
+        let raw = RawInput {
+            lambda_e: self.lambda_e,
+            lambda_t: self.lambda_t,
+            lambda_p: self.lambda_p,
+            rf_bar: self.rf_bar,
+            et: q(&self.et, "et", TENSION)?,
+            gamma: q(&self.gamma, "gamma", TENSION)?,
+            rs: q(&self.rs, "rs", LENGTH)?,
+            rf: q(&self.rf, "rf", LENGTH)?,
+            z0: q(&self.z0, "z0", LENGTH)?,
+            t_pre: q(&self.t_pre, "t_pre", TENSION)?,
+            p: q(&self.p, "p", PRESSURE)?,
+            nu: self.nu,
+        };
+        raw.resolve(swept, Naming::Toml)
     }
 }
 
@@ -187,6 +242,34 @@ impl SweepConfig {
                 "sweep.parameter = \"{other}\" is not one of lambda-e, lambda-t, lambda-p"
             ))),
         }
+    }
+}
+
+/// `tabor run FILE`: the pull-off (table, or JSON), or the file's sweep;
+/// bad input is reported as `FILE: message`, under the file's key names.
+///
+/// # Errors
+/// [`JobError`] as for the command line's jobs.
+pub fn run_file(path: &Path, json: bool) -> Result<(), JobError> {
+    let config = Config::read(path)?;
+    let in_file = |e: JobError| match e.named(Naming::Toml) {
+        JobError::Input(m) => JobError::Input(format!("{}: {m}", path.display())),
+        JobError::Parameter(p) => JobError::Input(format!("{}: {p}", path.display())),
+        other => other,
+    };
+    let input = config.input().map_err(in_file)?;
+    match &config.sweep {
+        Some(sweep) => checked_sweep_job(
+            input.dimensionless,
+            sweep.swept()?,
+            (sweep.from, sweep.to, sweep.points),
+            Path::new(&sweep.out),
+            (sweep.jobs, json),
+            Naming::Toml,
+        )
+        .map_err(in_file),
+        None if json => print::pull_off_json(&input),
+        None => print::pull_off_table(&input).map(drop),
     }
 }
 

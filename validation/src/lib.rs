@@ -9,8 +9,14 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod config;
+pub mod exit;
+pub mod input;
+pub mod interrupt;
+pub mod output;
 pub mod plot;
+pub mod print;
 pub mod reference;
 pub mod reproduce;
 pub mod run;
+pub mod sweep;
 mod sweep_threads;

@@ -7,8 +7,10 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use clap::{Args, Parser, Subcommand};
-use tabor_models::tabor::SiInput;
+use tabor_models::error::ParameterError;
+use tabor_validation::input::{Naming, RawInput};
 use tabor_validation::run::{self, Input, JobError};
+use tabor_validation::{exit, interrupt, output, print};
 
 #[derive(Parser)]
 #[command(
@@ -39,10 +41,10 @@ enum Command {
         #[arg(value_enum)]
         parameter: run::Swept,
         /// First value.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         from: f64,
         /// Last value.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         to: f64,
         /// Number of log-spaced points (>= 2).
         #[arg(long, default_value_t = 11)]
@@ -88,22 +90,22 @@ enum Command {
     #[command(name = "macro", allow_negative_numbers = true)]
     Macro {
         /// Gamma = gamma/Et.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         gamma: f64,
         /// T_pre/Et.
-        #[arg(long, default_value_t = 0.0)]
+        #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
         t_pre: f64,
         /// P = p R_s/Et.
-        #[arg(long, default_value_t = 0.0)]
+        #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
         p: f64,
         /// alpha = R_s/R_f.
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         alpha: f64,
         /// Poisson ratio.
-        #[arg(long, default_value_t = 0.165)]
+        #[arg(long, allow_hyphen_values = true, default_value_t = 0.165)]
         nu: f64,
         /// Largest contact radius A of the branch (default min(4, 0.9 R_f bar)).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         a_max: Option<f64>,
         /// Print one JSON object.
         #[arg(long)]
@@ -118,7 +120,7 @@ enum Command {
         #[command(flatten)]
         params: Params,
         /// Largest H (default: a little past pull-off).
-        #[arg(long)]
+        #[arg(long, allow_hyphen_values = true)]
         h_max: Option<f64>,
         /// CSV output (columns H,F,stable).
         #[arg(long)]
@@ -130,121 +132,86 @@ enum Command {
 }
 
 /// Dimensionless (`--lambda-e … --rf-bar …`) or SI (`--et … --gamma … --rs … --rf … --z0 …`) input.
+///
+/// Every number accepts a leading `-` (`-1`, `-inf`), so that a bad value
+/// reaches the range check and its message instead of being read as a flag.
 #[derive(Args, Clone)]
 struct Params {
     /// λ_E (4.15), dimensionless input.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     lambda_e: Option<f64>,
     /// λ_T (4.16); omitted: no pretension.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     lambda_t: Option<f64>,
     /// λ_p (4.17); omitted: no pressure.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     lambda_p: Option<f64>,
     /// 𝓡_f = R_f/√(z0 R_s).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     rf_bar: Option<f64>,
     /// In-plane stiffness Et, N/m.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     et: Option<f64>,
     /// Adhesion energy γ, J/m².
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     gamma: Option<f64>,
     /// Sphere radius, m.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     rs: Option<f64>,
     /// Membrane (hole) radius, m.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     rf: Option<f64>,
     /// LJ equilibrium spacing z0, m.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     z0: Option<f64>,
-    /// Pretension, N/m.
-    #[arg(long, default_value_t = 0.0)]
-    t_pre: f64,
-    /// Pressure, Pa.
-    #[arg(long, default_value_t = 0.0)]
-    p: f64,
-    /// Poisson ratio (graphene: 0.165).
-    #[arg(long, default_value_t = 0.165)]
-    nu: f64,
+    /// Pretension, N/m (SI input; omitted: none).
+    #[arg(long, allow_hyphen_values = true)]
+    t_pre: Option<f64>,
+    /// Pressure, Pa (SI input; omitted: none).
+    #[arg(long, allow_hyphen_values = true)]
+    p: Option<f64>,
+    /// Poisson ratio (default 0.165, graphene).
+    #[arg(long, allow_hyphen_values = true)]
+    nu: Option<f64>,
 }
 
 impl Params {
-    fn input(&self) -> Result<Input, JobError> {
-        if let Some(lambda_e) = self.lambda_e {
-            let si = [self.et, self.gamma, self.rs, self.rf, self.z0];
-            return Input::from_lambdas(
-                lambda_e,
-                self.lambda_t,
-                self.lambda_p,
-                self.rf_bar,
-                self.nu,
-                ("--rf-bar", "--lambda-e"),
-                si.iter().any(Option::is_some),
-            );
-        }
-        let need = |v: Option<f64>, name: &str| {
-            v.ok_or_else(|| {
-                JobError::Input(format!(
-                    "--{name} is required (or give --lambda-e and --rf-bar)"
-                ))
-            })
-        };
-        Input::from_si(SiInput {
-            et: need(self.et, "et")?,
-            gamma: need(self.gamma, "gamma")?,
-            rs: need(self.rs, "rs")?,
-            rf: need(self.rf, "rf")?,
-            z0: need(self.z0, "z0")?,
+    fn raw(&self) -> RawInput {
+        RawInput {
+            lambda_e: self.lambda_e,
+            lambda_t: self.lambda_t,
+            lambda_p: self.lambda_p,
+            rf_bar: self.rf_bar,
+            et: self.et,
+            gamma: self.gamma,
+            rs: self.rs,
+            rf: self.rf,
+            z0: self.z0,
             t_pre: self.t_pre,
             p: self.p,
             nu: self.nu,
-        })
+        }
+    }
+
+    fn input(&self, swept: Option<run::Swept>) -> Result<Input, JobError> {
+        self.raw().resolve(swept, Naming::Cli)
     }
 }
 
-/// Print the pull-off table for `input` and return the report.
-fn pull_off_table(input: &Input) -> Result<run::PullOffReport, JobError> {
-    let (report, _) = run::pull_off(input)?;
-    let show = |v: Option<f64>| v.map_or("inf".to_string(), |v| format!("{v:.6}"));
-    println!();
-    println!("  Tabor parameter lambda     {:>14.6}", report.lambda);
-    println!("  lambda_E                   {:>14.6}", report.lambda_e);
-    println!("  lambda_T                   {:>14}", show(report.lambda_t));
-    println!("  lambda_p                   {:>14}", show(report.lambda_p));
-    println!("  regime                     {:>14}", report.regime);
-    println!(
-        "  F_c / (pi gamma R_s)       {:>14.8} +- {:.1e}",
-        report.f_c, report.f_c_error
-    );
-    println!(
-        "  pull-off force             {:>11.3} nN",
-        report.pull_off_force_n.unwrap_or(f64::NAN) * 1e9
-    );
-    println!(
-        "  displacement at pull-off   {:>11.3} nm",
-        report.pull_off_displacement_m.unwrap_or(f64::NAN) * 1e9
-    );
-    println!("  mesh points                {:>14}", report.mesh_points);
-    Ok(report)
-}
-
-fn print_pull_off(input: &Input) -> Result<(), JobError> {
-    pull_off_table(input).map(|_| ())
-}
-
+/// The built-in example: the pull-off table, then the branch to
+/// `tabor-out/` (both files checked writable before the solve).
 fn default_run() -> Result<(), JobError> {
     let si = run::graphene_example();
     let input = Input::from_si(si)?;
-    println!("tabor: graphene (Et = 340 N/m, nu = 0.165) over a 2 um-radius hole, 400 nm sphere, z0 = 1 nm, gamma = 0.2125 J/m2");
-    let report = pull_off_table(&input)?;
     let dir = PathBuf::from("tabor-out");
-    std::fs::create_dir_all(&dir)
-        .map_err(|e| JobError::Output(format!("{}: {e}", dir.display())))?;
-    let points = run::curve(&input, Some(1.3 * report.h_c + 5.0))?;
+    output::check_dir(&dir, None)?;
     let csv = dir.join("graphene_force_displacement.csv");
     let svg = dir.join("graphene_force_displacement.svg");
+    output::check_writable(&csv, None)?;
+    output::check_writable(&svg, None)?;
+    println!("tabor: graphene (Et = 340 N/m, nu = 0.165) over a 2 um-radius hole, 400 nm sphere, z0 = 1 nm, gamma = 0.2125 J/m2");
+    let report = print::pull_off_table(&input)?;
+    let points = run::curve(&input, Some(1.3 * report.h_c + 5.0))?;
     run::write_curve_csv(&csv, &points)?;
     run::write_curve_svg(
         &svg,
@@ -258,31 +225,11 @@ fn default_run() -> Result<(), JobError> {
     Ok(())
 }
 
-/// The pull-off report of `input` as one JSON object.
-fn print_json(input: &Input) -> Result<(), JobError> {
-    let (report, _) = run::pull_off(input)?;
-    let text = serde_json::to_string(&report).map_err(|e| JobError::Output(e.to_string()))?;
-    println!("{text}");
-    Ok(())
-}
-
 fn execute(cli: Cli) -> Result<(), JobError> {
+    let named = |e: JobError| e.named(Naming::Cli);
     match cli.command {
         None => default_run(),
-        Some(Command::Pulloff { params, json }) => {
-            let input = params.input()?;
-            if json {
-                return print_json(&input);
-            }
-            let (report, _) = run::pull_off(&input)?;
-            {
-                println!(
-                    "F_c = {:.9} +- {:.1e} (lambda = {:.6}, {}), H_c = {:.4}",
-                    report.f_c, report.f_c_error, report.lambda, report.regime, report.h_c
-                );
-            }
-            Ok(())
-        }
+        Some(Command::Pulloff { params, json }) => print::pull_off_line(&params.input(None)?, json),
         Some(Command::Sweep {
             parameter,
             from,
@@ -293,18 +240,14 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             jobs,
             json,
         }) => {
-            let mut base = params.clone();
-            if base.lambda_e.is_none() {
-                base.lambda_e = Some(from);
-            }
-            let input = base.input()?;
-            run::sweep_job(
+            let input = params.input(Some(parameter))?;
+            tabor_validation::sweep::checked_sweep_job(
                 input.dimensionless,
                 parameter,
                 (from, to, points),
                 &out,
-                run::jobs(jobs)?,
-                json,
+                (jobs, json),
+                Naming::Cli,
             )
         }
         Some(Command::Reproduce {
@@ -312,27 +255,16 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             out,
             jobs,
             json,
-        }) => run::reproduce_job(figure, &out, run::jobs(jobs)?, json),
+        }) => {
+            let jobs = run::jobs(jobs).map_err(named)?;
+            output::check_dir(&out, Some("--out"))?;
+            run::reproduce_job(figure, &out, jobs, json)
+        }
         Some(Command::ExampleConfig) => {
             print!("{}", tabor_validation::config::EXAMPLE);
             Ok(())
         }
-        Some(Command::Run { file, json }) => {
-            let config = tabor_validation::config::Config::read(&file)?;
-            let input = config.input()?;
-            match &config.sweep {
-                Some(sweep) => run::sweep_job(
-                    input.dimensionless,
-                    sweep.swept()?,
-                    (sweep.from, sweep.to, sweep.points),
-                    std::path::Path::new(&sweep.out),
-                    run::jobs(sweep.jobs)?,
-                    json,
-                ),
-                None if json => print_json(&input),
-                None => print_pull_off(&input),
-            }
-        }
+        Some(Command::Run { file, json }) => tabor_validation::config::run_file(&file, json),
         Some(Command::Macro {
             gamma,
             t_pre,
@@ -350,7 +282,11 @@ fn execute(cli: Cli) -> Result<(), JobError> {
                 alpha,
                 nu,
             };
-            run::macro_job(input, a_max, json, out.as_deref())
+            input.validate().map_err(|p| named(p.into()))?;
+            if let Some(out) = &out {
+                output::check_writable(out, Some("--out"))?;
+            }
+            run::macro_job(input, a_max, json, out.as_deref()).map_err(named)
         }
         Some(Command::Curve {
             params,
@@ -358,12 +294,13 @@ fn execute(cli: Cli) -> Result<(), JobError> {
             out,
             json,
         }) => {
+            let input = params.input(None)?;
             if let Some(h) = h_max.filter(|h| !(h.is_finite() && *h > -0.2)) {
-                return Err(JobError::Input(format!(
-                    "h_max = {h} is outside (-0.2, inf) (the branch starts at H = -0.2)"
-                )));
+                let range = "(-0.2, inf) (the branch starts at H = -0.2)";
+                return Err(named(ParameterError::new("h_max", h, range).into()));
             }
-            let points = run::curve(&params.input()?, h_max)?;
+            output::check_writable(&out, Some("--out"))?;
+            let points = run::curve(&input, h_max)?;
             run::write_curve_csv(&out, &points)?;
             if json {
                 println!(
@@ -378,17 +315,33 @@ fn execute(cli: Cli) -> Result<(), JobError> {
     }
 }
 
+/// A clap error as one line: its first paragraph (the message, with a list
+/// of missing arguments folded in), without the usage that follows.
+fn one_line(e: &clap::Error) -> String {
+    let text = e.render().to_string();
+    let first = text.split("\n\n").next().unwrap_or("");
+    first.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
+        Err(e) if e.use_stderr() => {
+            eprintln!("{}", one_line(&e));
+            return ExitCode::from(exit::BAD_INPUT);
+        }
         Err(e) => {
-            let code = if e.use_stderr() { 2 } else { 0 };
             let _ = e.print();
-            return ExitCode::from(code);
+            return ExitCode::from(exit::SUCCESS);
         }
     };
+    interrupt::install();
     match execute(cli) {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e @ JobError::Interrupted(_)) => {
+            eprintln!("{e}");
+            ExitCode::from(exit::INTERRUPTED)
+        }
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(e.exit_code() as u8)

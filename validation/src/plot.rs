@@ -42,7 +42,8 @@ pub struct Axes<'a> {
 /// Write an SVG line plot with optional log x axis and dashed reference levels.
 ///
 /// A log axis is drawn as log10(x) on a linear axis with `10^k` tick labels,
-/// so that one drawing path serves both scales.
+/// so that one drawing path serves both scales. The drawing goes to a
+/// temporary that replaces `path` once complete ([`crate::output::Partial`]).
 ///
 /// # Errors
 /// Drawing or I/O errors as text.
@@ -91,7 +92,8 @@ pub fn line_plot(
         return Err(format!("{title}: nothing to plot"));
     }
     let pad = 0.05 * (y1 - y0).max(1e-12);
-    let root = SVGBackend::new(path, (800, 560)).into_drawing_area();
+    let (partial, _) = crate::output::Partial::create(path, None).map_err(|e| e.to_string())?;
+    let root = SVGBackend::new(partial.path(), (800, 560)).into_drawing_area();
     let err = |e: DrawingAreaErrorKind<std::io::Error>| format!("{}: {e}", path.display());
     root.fill(&WHITE).map_err(err)?;
     let mut chart = ChartBuilder::on(&root)
@@ -175,5 +177,7 @@ pub fn line_plot(
         .draw()
         .map_err(err)?;
     root.present().map_err(err)?;
-    Ok(())
+    drop(chart);
+    drop(root);
+    partial.commit().map_err(|e| e.to_string())
 }

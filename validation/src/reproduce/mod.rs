@@ -6,6 +6,7 @@ pub mod curves;
 pub mod fig3;
 pub mod fig5;
 pub mod fig8b;
+pub mod job;
 pub mod pulloff_table;
 mod report;
 

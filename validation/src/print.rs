@@ -1,0 +1,61 @@
+//! What `tabor pulloff`, `tabor run` and the built-in example print.
+
+use crate::run::{self, Input, JobError, PullOffReport};
+
+/// Print the pull-off table for `input` (the SI force and displacement
+/// only for SI input, where they are defined) and return the report.
+///
+/// # Errors
+/// [`JobError`] from the solve.
+pub fn pull_off_table(input: &Input) -> Result<PullOffReport, JobError> {
+    let (report, _) = run::pull_off(input)?;
+    let show = |v: Option<f64>| v.map_or("inf".to_string(), |v| format!("{v:.6}"));
+    println!();
+    println!("  Tabor parameter lambda     {:>14.6}", report.lambda);
+    println!("  lambda_E                   {:>14.6}", report.lambda_e);
+    println!("  lambda_T                   {:>14}", show(report.lambda_t));
+    println!("  lambda_p                   {:>14}", show(report.lambda_p));
+    println!("  regime                     {:>14}", report.regime);
+    println!(
+        "  F_c / (pi gamma R_s)       {:>14.8} +- {:.1e}",
+        report.f_c, report.f_c_error
+    );
+    if let Some(force) = report.pull_off_force_n {
+        println!("  pull-off force             {:>11.3} nN", force * 1e9);
+    }
+    if let Some(displacement) = report.pull_off_displacement_m {
+        println!(
+            "  displacement at pull-off   {:>11.3} nm",
+            displacement * 1e9
+        );
+    }
+    println!("  mesh points                {:>14}", report.mesh_points);
+    Ok(report)
+}
+
+/// The pull-off report of `input` as one JSON object.
+///
+/// # Errors
+/// [`JobError`] from the solve.
+pub fn pull_off_json(input: &Input) -> Result<(), JobError> {
+    let (report, _) = run::pull_off(input)?;
+    let text = serde_json::to_string(&report).map_err(|e| JobError::Output(e.to_string()))?;
+    println!("{text}");
+    Ok(())
+}
+
+/// `tabor pulloff`: one line, or the JSON object.
+///
+/// # Errors
+/// [`JobError`] from the solve.
+pub fn pull_off_line(input: &Input, json: bool) -> Result<(), JobError> {
+    if json {
+        return pull_off_json(input);
+    }
+    let (report, _) = run::pull_off(input)?;
+    println!(
+        "F_c = {:.9} +- {:.1e} (lambda = {:.6}, {}), H_c = {:.4}",
+        report.f_c, report.f_c_error, report.lambda, report.regime, report.h_c
+    );
+    Ok(())
+}
