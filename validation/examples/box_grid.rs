@@ -213,9 +213,11 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
 }
 
 /// Why an `ok` result cannot be trusted (empty: it can): a negative or
-/// non-finite F_c, one above the Bradley limit 2 beyond its estimate, or an
-/// estimate above the 1e-6 relative goal.
-pub fn suspicion(s: &Solved) -> Vec<&'static str> {
+/// non-finite F_c, one above the Bradley limit 2 beyond its estimate, an
+/// estimate above the 1e-6 relative goal, or, without pressure (where
+/// F_c lies between the JKR-type limit 1 and the Bradley limit 2), one
+/// below 1 beyond its estimate.
+pub fn suspicion(s: &Solved, p: &Point) -> Vec<&'static str> {
     let mut why = Vec::new();
     if !(s.f_c.is_finite() && s.f_c_error.is_finite() && s.h_c.is_finite()) {
         why.push("non-finite value");
@@ -228,6 +230,9 @@ pub fn suspicion(s: &Solved) -> Vec<&'static str> {
     }
     if s.f_c_error > 1e-6 * s.f_c.abs() {
         why.push("F_c_error > 1e-6 |F_c|");
+    }
+    if p.lambda_p == f64::INFINITY && s.f_c < 1.0 - 1e-6 - s.f_c_error {
+        why.push("F_c below the JKR-type limit 1 without pressure");
     }
     why
 }

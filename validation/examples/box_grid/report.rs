@@ -73,7 +73,7 @@ impl<'a> Row<'a> {
 fn message(done: &Done) -> String {
     match &done.outcome.class {
         Class::Ok(s) => {
-            let why = suspicion(s);
+            let why = suspicion(s, &done.point);
             if why.is_empty() {
                 String::new()
             } else {
