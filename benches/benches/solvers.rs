@@ -23,6 +23,7 @@ fn membrane(n: usize) -> (BvpProblem<Micro<Lj39>>, Vec<f64>) {
         rf: 100.0,
         start: [1.0, 0.0, 0.0, 5.0, 0.165, 1.0, 1.0, 0.0],
         geometry: Geometry::Disc,
+        outer_stretch: 0.0,
     };
     let mesh = Mesh::uniform(0.0, 100.0, n).unwrap();
     let problem = BvpProblem::new(model, Scheme::Collocation, mesh).unwrap();

@@ -111,6 +111,27 @@ pub enum ModelError {
         /// Force there.
         force: f64,
     },
+    /// A computed pull-off failed a check that must hold for it: not a
+    /// result, a solver failure.
+    #[error("the computed pull-off failed the check `{check}`: {detail}")]
+    Unverified {
+        /// The check.
+        check: String,
+        /// Its numbers.
+        detail: String,
+    },
+    /// The error estimate could not be brought below the tolerance.
+    #[error("the error estimate {estimate:.1e} of F_c = {f_c:.9} is above the tolerance {tolerance:.1e} (relative) on the finest mesh tried ({mesh_points} nodes)")]
+    ToleranceNotMet {
+        /// F_c on the finest mesh.
+        f_c: f64,
+        /// Its relative error estimate.
+        estimate: f64,
+        /// The tolerance asked for.
+        tolerance: f64,
+        /// Nodes of that mesh.
+        mesh_points: usize,
+    },
     /// No pull-off point was found on the branch.
     #[error("no force maximum found on the retraction branch up to delta = {delta_reached}")]
     NoPullOff {

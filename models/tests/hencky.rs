@@ -20,6 +20,7 @@ fn bulge(nu: f64, pressure: f64, pretension: f64, intervals: usize) -> f64 {
         rf,
         start: [0.0, pretension, pressure, FAR, nu, 1.0, 0.0, 0.0],
         geometry: Geometry::Disc,
+        outer_stretch: 0.0,
     };
     let mesh = Mesh::uniform(0.0, rf, intervals).unwrap();
     let mut problem = BvpProblem::new(model, Scheme::Collocation, mesh).unwrap();

@@ -3,6 +3,7 @@
 //! branch and the pull-off force.
 
 mod bulge;
+mod checks;
 mod equations;
 mod mesh;
 mod model;
@@ -16,7 +17,9 @@ mod sweep;
 pub use bulge::BulgeState;
 pub use mesh::{micro_mesh, DEFAULT_SPACING};
 pub use model::{param, Geometry, Micro};
-pub use problem::{MicroProblem, FULL_SPLIT_LAMBDA, SPLIT_LAMBDA, START_OFFSET};
+pub use problem::{
+    MicroProblem, DEFAULT_TOLERANCE, FULL_SPLIT_LAMBDA, MAX_REFINEMENTS, SPLIT_LAMBDA, START_OFFSET,
+};
 pub use pulloff::{PullOff, PullOffKind};
 pub use retraction::Retraction;
 pub use start::solve_from_flat;

@@ -81,6 +81,8 @@ pub struct Micro<L> {
     pub start: [f64; 8],
     /// Layout of the radius.
     pub geometry: Geometry,
+    /// Stretch of the split geometry's outer map (see [`split::outer_stretch`]; 0: cubic).
+    pub outer_stretch: f64,
 }
 
 impl<L: TractionLaw> Micro<L> {
@@ -101,12 +103,10 @@ impl<L: TractionLaw> Micro<L> {
                     .iter()
                     .enumerate()
                     .map(|(i, &xi)| (split::inner(xi, a).0, w(i, 0)));
-                let outside = x
-                    .iter()
-                    .enumerate()
-                    .rev()
-                    .skip(1)
-                    .map(|(i, &xi)| (split::outer(xi, a, self.rf).0, w(i, 4)));
+                let outside =
+                    x.iter().enumerate().rev().skip(1).map(|(i, &xi)| {
+                        (split::outer(xi, a, self.rf, self.outer_stretch).0, w(i, 4))
+                    });
                 inside.chain(outside).collect()
             }
         }
@@ -161,7 +161,7 @@ impl<L: TractionLaw> Model for Micro<L> {
                 let (mut qi, mut qo) = ([D::from(0.0); 2], [D::from(0.0); 2]);
                 let (r, dr) = split::inner(x, a);
                 membrane(&self.law, r, x == 0.0, &y[..4], p, &mut dy[..4], &mut qi);
-                let (r, dr_out) = split::outer(x, a, self.rf);
+                let (r, dr_out) = split::outer(x, a, self.rf, self.outer_stretch);
                 membrane(&self.law, r, false, &y[4..], p, &mut dy[4..], &mut qo);
                 dy[..4].iter_mut().for_each(|d| *d *= dr);
                 dy[4..].iter_mut().for_each(|d| *d *= dr_out);

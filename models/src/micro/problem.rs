@@ -7,7 +7,7 @@ use tabor_framework::prelude::*;
 use super::bulge::{solve_bulge, BulgeState};
 use super::mesh::micro_mesh;
 use super::model::{param, Geometry, Micro};
-use super::split::{cut_gap, split_mesh};
+use super::split::{cut_gap, outer_stretch, split_mesh};
 use crate::error::{check_non_negative, check_positive, ModelError};
 use crate::tabor::{check_nu, combined_lambda, Dimensionless};
 use crate::traction::TractionLaw;
@@ -42,7 +42,18 @@ pub struct MicroProblem<L: TractionLaw> {
     pub newton: NewtonOptions,
     /// The pressure bulge (`None` without pressure).
     pub bulge: Option<BulgeState>,
+    /// Fine spacing the mesh was built from.
+    pub spacing: f64,
+    /// Relative tolerance on F_c: the mesh is refined (spacing halved, up
+    /// to [`MAX_REFINEMENTS`] times) until the error estimate meets it.
+    pub tolerance: f64,
 }
+
+/// Default relative tolerance on F_c.
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// Halvings of the spacing a pull-off may take to meet its tolerance.
+pub const MAX_REFINEMENTS: usize = 3;
 
 impl<L: TractionLaw> MicroProblem<L> {
     /// The rescaled problem of Appendix B from dimensionless inputs.
@@ -132,6 +143,7 @@ impl<L: TractionLaw> MicroProblem<L> {
             rf,
             start: all,
             geometry,
+            outer_stretch: outer_stretch(rf, lambda),
         };
         let bulge = solve_bulge(&model, lambda, &NewtonOptions::default())?;
         Self::assemble(model, lambda, spacing, scheme, bulge)
@@ -167,6 +179,8 @@ impl<L: TractionLaw> MicroProblem<L> {
             lambda,
             newton,
             bulge,
+            spacing,
+            tolerance: DEFAULT_TOLERANCE,
         })
     }
 
@@ -182,13 +196,15 @@ impl<L: TractionLaw> MicroProblem<L> {
         model
             .start
             .copy_from_slice(&self.problem.parameter_values()[..8]);
-        Self::assemble(
+        let mut moved = Self::assemble(
             model,
             self.lambda,
             spacing,
             self.problem.scheme,
             self.bulge.clone(),
-        )
+        )?;
+        moved.tolerance = self.tolerance;
+        Ok(moved)
     }
 
     /// This problem laid out to follow a whole branch past pull-off (fine

@@ -16,14 +16,20 @@ use tabor_framework::continuation::fold::{relocate, relocate_extremum, LocatedFo
 use tabor_framework::continuation::{Direction, Location};
 use tabor_framework::prelude::*;
 
+use super::checks::{self, MAX_CONTACT};
 use super::model::{param, Geometry, Micro};
-use super::problem::MicroProblem;
+use super::problem::{MicroProblem, MAX_REFINEMENTS};
 use crate::error::ModelError;
 use crate::traction::TractionLaw;
 
-/// Largest contact radius, as a fraction of 𝓡_f, before the contact line
-/// is taken to have reached the clamp.
-const MAX_CONTACT: f64 = 0.95;
+/// Factor on the Richardson estimate `|F_h − F_{h/2}|/(2^p − 1)`: asymptotically
+/// exact, it fell short of the true error (against meshes refined four and
+/// eight times) by up to 15 % over the input box where convergence is not
+/// yet clean.
+const ESTIMATE_SAFETY: f64 = 2.0;
+
+/// F_c below which the tolerance is absolute (in units of πγR_s).
+const TOLERANCE_FLOOR: f64 = 1e-3;
 
 /// Where along the retraction the pull-off force sits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -135,7 +141,45 @@ impl<L: TractionLaw> MicroProblem<L> {
                     .unwrap_or(f64::NAN),
             });
         };
-        self.finish_pull_off(coarse.clone(), kind, retraction.w_c, branch.points.len())
+        self.complete(coarse.clone(), kind, retraction.w_c, branch.points.len())
+    }
+
+    /// A located pull-off point made a checked result: its value and
+    /// estimate from the base and halved meshes, the spacing halved (up to
+    /// [`MAX_REFINEMENTS`] times, the point re-located on each finer mesh)
+    /// until the estimate meets the tolerance, then [`checks::check`].
+    ///
+    /// # Errors
+    /// [`ModelError::ToleranceNotMet`], a failed check, or a failed solve.
+    pub(crate) fn complete(
+        &self,
+        coarse: LocatedFold,
+        kind: PullOffKind,
+        w_c: f64,
+        branch_steps: usize,
+    ) -> Result<PullOff, ModelError> {
+        let mut level = self.clone();
+        let mut pull = level.finish_pull_off(coarse, kind, w_c, branch_steps)?;
+        for refinement in 0..=MAX_REFINEMENTS {
+            checks::check(&level, &pull)?;
+            let relative = pull.f_c_error / pull.f_c.abs().max(TOLERANCE_FLOOR);
+            if relative <= self.tolerance {
+                return Ok(pull);
+            }
+            if refinement == MAX_REFINEMENTS {
+                break;
+            }
+            let finer = level.with_geometry(level.geometry(), level.spacing / 2.0)?;
+            let located = Self::relocate(&finer.problem, kind, &pull.located, &level.newton)?;
+            pull = finer.finish_pull_off(located, kind, finer.bulge_height(), branch_steps)?;
+            level = finer;
+        }
+        Err(ModelError::ToleranceNotMet {
+            f_c: pull.f_c,
+            estimate: pull.f_c_error / pull.f_c.abs().max(TOLERANCE_FLOOR),
+            tolerance: self.tolerance,
+            mesh_points: pull.mesh_points,
+        })
     }
 
     /// Re-locate a pull-off point of `kind` on the mesh of `problem`,
@@ -210,7 +254,7 @@ impl<L: TractionLaw> MicroProblem<L> {
         Ok(PullOff {
             kind,
             f_c: f_fine,
-            f_c_error: (f_fine - f_coarse).abs() / (2f64.powi(order) - 1.0),
+            f_c_error: ESTIMATE_SAFETY * (f_fine - f_coarse).abs() / (2f64.powi(order) - 1.0),
             delta_c,
             h_c: delta_c - 1.0 - w_c,
             w_c,

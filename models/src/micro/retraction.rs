@@ -7,7 +7,7 @@
 use tabor_framework::continuation::{Bounds, ContinuationError, Direction, StepControl};
 use tabor_framework::prelude::*;
 
-use super::model::Geometry;
+use super::model::{param, Geometry};
 use super::problem::{MicroProblem, START_OFFSET};
 use super::start::solve_from_flat;
 use crate::error::ModelError;
@@ -33,6 +33,19 @@ pub struct Retraction {
 }
 
 impl<L: TractionLaw> MicroProblem<L> {
+    /// Deflection of the membrane under the largest pull-off force, 2πγR_s,
+    /// as a point load: `(π a 𝓕 𝓡_f²/c)^{1/3}` with `𝓕 = 2` (Föppl's
+    /// point-loaded membrane, `W ~ (load 𝓡_f²/c)^{1/3}`, whose coefficient
+    /// is near one; it gives H_c = 101 at λ_E = 1, 𝓡_f = 500, where the
+    /// pull-off sits at 100.98). Large holes deflect this far before they
+    /// let go, so the retraction's reach and step scale with it.
+    pub fn point_load_deflection(&self) -> f64 {
+        let values = self.problem.parameter_values();
+        let rf = self.problem.model().inner.rf;
+        let load = std::f64::consts::PI * values[param::ADHESION] * 2.0;
+        (load * rf * rf / values[param::COMPATIBILITY]).cbrt()
+    }
+
     /// The attached state at `Δ = delta`.
     ///
     /// # Errors
@@ -68,13 +81,15 @@ impl<L: TractionLaw> MicroProblem<L> {
             // The flat start of the homotopy must touch the cut gap.
             Geometry::Split => (w_c + START_OFFSET).min(START_OFFSET),
         };
-        let far = w_c + 10.0 * self.lambda + 40.0;
+        let reach = self.point_load_deflection();
+        let far = w_c + 10.0 * self.lambda + 40.0 + reach;
         let (start, direction, bounds) = match self.attached(near) {
             Ok(start) => (
                 start,
                 Direction::Increasing,
                 Bounds {
-                    parameter_max: delta_max.unwrap_or(w_c + 40.0 * self.lambda + 60.0),
+                    parameter_max: delta_max
+                        .unwrap_or(w_c + 40.0 * self.lambda + 60.0 + 2.0 * reach),
                     outputs: match self.geometry() {
                         Geometry::Disc => Vec::new(),
                         // The cut degenerates as the contact closes.
@@ -101,7 +116,7 @@ impl<L: TractionLaw> MicroProblem<L> {
                 // Binding only at small λ, where the branch is gentle: 2 + λ
                 // takes λ_E = 1 to its pull-off in 17 steps instead of 22
                 // (1 + λ/2); larger caps cost corrector iterations instead.
-                max: 2.0 + self.lambda,
+                max: 2.0 + self.lambda + reach / 50.0,
                 target_iterations: TARGET_ITERATIONS,
                 max_angle: 0.8,
                 max_output_change: 0.3,

@@ -15,9 +15,11 @@
 //! of Δ: no node is ever crossed.
 //!
 //! Inner side `R = aξ` (centre at `ξ = 0`); outer side reversed,
-//! `R = a + a s + (𝓡_f − 2a) s³` with `s = 1 − ξ` (edge at `ξ = 0`), whose
-//! slope at the cut matches the inner one, so both sides get the same radial
-//! spacing there (for `a > 𝓡_f/2` the outer map is linear). Keeping both cut
+//! `R = a + a s + (𝓡_f − 2a) g(s)` with `s = 1 − ξ` (edge at `ξ = 0`) and
+//! `g = s³`, stretched towards geometric spacing for large holes
+//! ([`outer_stretch`]), whose slope at the cut matches the inner one, so
+//! both sides get the same radial spacing there (for `a > 𝓡_f/2` the outer
+//! map is linear). Keeping both cut
 //! ends at `ξ = 1` makes every boundary condition separated, so the banded
 //! solver applies.
 
@@ -38,22 +40,50 @@ pub fn inner<D: Scalar>(xi: f64, a: D) -> (D, D) {
     (a * xi, a)
 }
 
-/// `(R, dR/dξ)` on the outer side (reversed: `ξ = 0` at the edge).
+/// `(R, dR/dξ)` on the outer side (reversed: `ξ = 0` at the edge), with
+/// stretch `k` (see [`outer_stretch`]).
 #[inline]
-pub fn outer<D>(xi: f64, a: D, rf: f64) -> (D, D)
+pub fn outer<D>(xi: f64, a: D, rf: f64, k: f64) -> (D, D)
 where
     D: Scalar + Add<f64, Output = D> + Sub<f64, Output = D> + Mul<f64, Output = D>,
 {
     let s = 1.0 - xi;
     if a.re() <= 0.5 * rf {
-        let cubic = -a * 2.0 + rf;
-        (
-            a + a * s + cubic * (s * s * s),
-            -(a + cubic * (3.0 * s * s)),
-        )
+        let (g, dg) = stretched_cubic(s, k);
+        let far = -a * 2.0 + rf;
+        (a + a * s + far * g, -(a + far * dg))
     } else {
         (a + (-a + rf) * s, a - rf)
     }
+}
+
+/// `g(s)` and `g'(s)` of the outer map `R = a + a s + (𝓡_f − 2a) g(s)`:
+/// `s³` for `k = 0`, else `(eᵏˢ − 1 − ks − (ks)²/2)/(eᵏ − 1 − k − k²/2)`,
+/// which tends to `s³` as `k → 0` and to the geometric `e^{k(s−1)}` for
+/// large `k`; both have `g(0) = g'(0) = 0` and `g(1) = 1`.
+fn stretched_cubic(s: f64, k: f64) -> (f64, f64) {
+    if k < 1e-3 {
+        return (s * s * s, 3.0 * s * s);
+    }
+    let tail = |x: f64| x.exp_m1() - x - 0.5 * x * x;
+    let norm = tail(k);
+    let ks = k * s;
+    (tail(ks) / norm, k * (ks.exp_m1() - ks) / norm)
+}
+
+/// Contact-to-clamp ratio `𝓡_f/a` from which the outer map stretches.
+const STRETCH_FROM: f64 = 30.0;
+
+/// Stretch `k = ln(ρ/30)` of the outer map for a hole `ρ = 𝓡_f/a` times
+/// the contact radius `a ≈ 2√λ + 2` (0 below ρ = 30). The cubic map puts
+/// its intervals near the clamp and leaves a few for the decades between
+/// contact line and clamp of a large hole (𝓡_f = 10⁵ at λ = 1: F_c off by
+/// 3 %); the stretched map spaces them geometrically there, where a
+/// point-loaded membrane varies like a power of R.
+pub fn outer_stretch(rf: f64, lambda: f64) -> f64 {
+    (rf / (2.0 * lambda.sqrt() + 2.0) / STRETCH_FROM)
+        .ln()
+        .max(0.0)
 }
 
 /// Largest ξ-spacing away from the cut, per unit of the fine spacing `h`

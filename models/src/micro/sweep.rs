@@ -63,7 +63,7 @@ pub fn sweep<L: TractionLaw>(
                 .ok()?;
                 pieces.after(deepest);
                 let w_c = problem.bulge_height();
-                problem.finish_pull_off(fold, kind, w_c, 0).ok()
+                problem.complete(fold, kind, w_c, 0).ok()
             });
         let (pull_off, warm) = match warm {
             Some(p) => (p, true),

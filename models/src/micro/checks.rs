@@ -1,0 +1,140 @@
+//! What must hold for a membrane pull-off before it is returned: a result
+//! that fails one of these checks is a wrong point of the right shape, and
+//! comes back as a typed error with the numbers, never as a value.
+//!
+//! * `F_c ≥ 0`: the sphere resting on the attached film at zero force is an
+//!   equilibrium on the attached segment, so its largest force is not negative;
+//! * `F_c` at most the rigid membrane's largest force over the same hole,
+//!   `max_Δ 2[U(Δ) − U(Δ + 𝓡_f²/2)]` (2 for a large hole), or under
+//!   pressure the pressurized Bradley value of the rigid bulge, both up to
+//!   the error bars: a compliant membrane gives way and holds less;
+//! * the contact radius at pull-off inside `0.95 𝓡_f`: beyond it the
+//!   sphere covers the membrane, outside the model (a free annulus between
+//!   contact line and clamp, no adhesion to the substrate);
+//! * global vertical equilibrium, `−𝓡_f N W'(𝓡_f) = a 𝓕/2 + p 𝓡_f²/2` (the
+//!   membrane equation integrated over the disc): exact in the continuum,
+//!   met to the discretisation error.
+
+use tabor_framework::prelude::*;
+
+use super::model::{param, Geometry};
+use super::problem::MicroProblem;
+use super::pulloff::PullOff;
+use super::split::cut_gap;
+use crate::bradley::{pressurized_pull_off, rigid_pull_off};
+use crate::error::ModelError;
+use crate::traction::TractionLaw;
+
+/// Largest contact radius, as a fraction of 𝓡_f, where the model holds.
+pub const MAX_CONTACT: f64 = 0.95;
+
+/// Relative slack of the upper bounds (the pressurized Bradley value is a
+/// quadrature on the bulge mesh, converged far below this).
+const BOUND_SLACK: f64 = 1e-6;
+
+/// Largest relative violation of vertical equilibrium accepted, per unit of
+/// the relative error estimate of F_c, and its floor.
+const EQUILIBRIUM_PER_ESTIMATE: f64 = 100.0;
+const EQUILIBRIUM_FLOOR: f64 = 1e-7;
+
+/// Radius of the contact line in `solution`: the contact parameter of the
+/// split geometry, or on the disc the outermost radius where the gap is
+/// at most the contact gap (0 where the sphere touches nowhere).
+pub(crate) fn contact_radius<L: TractionLaw>(
+    problem: &MicroProblem<L>,
+    solution: &Solution,
+) -> f64 {
+    if problem.geometry() == Geometry::Split {
+        return solution.params[param::CONTACT];
+    }
+    let r = solution.mesh.nodes();
+    let m = solution.states;
+    let gap = |i: usize| 0.5 * r[i] * r[i] - solution.values[i * m];
+    let target = cut_gap();
+    match (0..r.len()).rev().find(|&i| gap(i) <= target) {
+        None => 0.0,
+        Some(i) if i + 1 == r.len() => r[i],
+        Some(i) => {
+            let (g0, g1) = (gap(i), gap(i + 1));
+            r[i] + (r[i + 1] - r[i]) * (target - g0) / (g1 - g0)
+        }
+    }
+}
+
+/// Relative violation of vertical equilibrium by `solution`.
+pub(crate) fn equilibrium_residual<L: TractionLaw>(
+    problem: &MicroProblem<L>,
+    solution: &Solution,
+) -> f64 {
+    let rf = problem.problem.model().inner.rf;
+    let m = solution.states;
+    let nodes = solution.mesh.nodes().len();
+    let edge = match problem.geometry() {
+        Geometry::Disc => &solution.values[(nodes - 1) * m..nodes * m],
+        Geometry::Split => &solution.values[4..8],
+    };
+    let (slope, tension) = (edge[1], edge[2]);
+    let p = &solution.params;
+    let force = solution.output("force").unwrap_or(f64::NAN);
+    let load = p[param::ADHESION] * force / 2.0 + p[param::PRESSURE] * rf * rf / 2.0;
+    let carried = -rf * tension * slope;
+    (carried - load).abs() / load.abs().max(f64::MIN_POSITIVE)
+}
+
+/// Check `pull` against everything that must hold for it (module docs).
+///
+/// # Errors
+/// [`ModelError::ContactAtEdge`] where the model stops holding,
+/// [`ModelError::Unverified`] naming the check that failed and its numbers.
+pub(crate) fn check<L: TractionLaw>(
+    problem: &MicroProblem<L>,
+    pull: &PullOff,
+) -> Result<(), ModelError> {
+    let (f, e) = (pull.f_c, pull.f_c_error);
+    let unverified = |check: &str, detail: String| {
+        Err(ModelError::Unverified {
+            check: check.to_string(),
+            detail,
+        })
+    };
+    if !(f.is_finite() && e.is_finite()) {
+        return unverified("finite", format!("F_c = {f}, estimate {e}"));
+    }
+    let rf = problem.problem.model().inner.rf;
+    let contact = contact_radius(problem, &pull.solution);
+    if contact >= MAX_CONTACT * rf {
+        return Err(ModelError::ContactAtEdge { contact, rf });
+    }
+    if f < -e {
+        return unverified(
+            "F_c >= 0",
+            format!(
+                "F_c = {f:.6e} +- {e:.1e} is negative: not the attached segment's largest force"
+            ),
+        );
+    }
+    let law = &problem.problem.model().inner.law;
+    let (bound, name) = match &problem.bulge {
+        None => (rigid_pull_off(law, rf).0, "the rigid membrane's"),
+        Some(bulge) => (
+            pressurized_pull_off(law, &bulge.shape).0,
+            "the pressurized Bradley",
+        ),
+    };
+    if f - e > bound * (1.0 + BOUND_SLACK) {
+        return unverified(
+            "F_c <= rigid bound",
+            format!("F_c = {f:.9} +- {e:.1e} exceeds {name} largest force {bound:.9}"),
+        );
+    }
+    let residual = equilibrium_residual(problem, &pull.solution);
+    let allowed =
+        (EQUILIBRIUM_PER_ESTIMATE * e / f.abs().max(f64::MIN_POSITIVE)).max(EQUILIBRIUM_FLOOR);
+    if residual > allowed {
+        return unverified(
+            "vertical equilibrium",
+            format!("the clamp carries the load to {residual:.1e} (relative), more than the {allowed:.1e} the estimate allows"),
+        );
+    }
+    Ok(())
+}
