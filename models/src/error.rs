@@ -103,13 +103,18 @@ pub enum ModelError {
         rf: f64,
     },
     /// The force already falls from the first (most pressed-in) point of the
-    /// retraction: the maximum lies deeper than the model's start.
-    #[error("the force falls from the start of the retraction at delta = {delta_start} (F = {force}): the pull-off lies deeper than the pressed-in start")]
+    /// retraction: the maximum lies deeper than the model's start, where the
+    /// sphere covers most of the membrane (a small hole at large λ).
+    #[error("the force is largest at the pressed-in start of the retraction (delta = {delta_start}, F = {force:.6}, contact radius {contact:.4} of R_f = {rf}): the pull-off lies deeper than the model's start H = -0.2, where the sphere covers most of the hole")]
     PeakBeforeStart {
         /// Displacement of the first point.
         delta_start: f64,
         /// Force there.
         force: f64,
+        /// Contact radius there (0 where not tracked: the disc geometry).
+        contact: f64,
+        /// Membrane radius.
+        rf: f64,
     },
     /// A computed pull-off failed a check that must hold for it: not a
     /// result, a solver failure.

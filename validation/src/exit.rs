@@ -63,7 +63,9 @@ impl From<ModelError> for JobError {
         match e {
             ModelError::Parameter(p) => Self::Parameter(p),
             // Out of the range where the model holds: bad input, not a failure.
-            e @ ModelError::ContactAtEdge { .. } => Self::Input(e.to_string()),
+            e @ (ModelError::ContactAtEdge { .. } | ModelError::PeakBeforeStart { .. }) => {
+                Self::Input(e.to_string())
+            }
             other => Self::Solver(other.to_string()),
         }
     }

@@ -30,6 +30,9 @@ enum Command {
     Pulloff {
         #[command(flatten)]
         params: Params,
+        /// Relative tolerance on F_c (the mesh is refined until the error estimate meets it).
+        #[arg(long, allow_hyphen_values = true)]
+        tol: Option<f64>,
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
@@ -229,7 +232,14 @@ fn execute(cli: Cli) -> Result<(), JobError> {
     let named = |e: JobError| e.named(Naming::Cli);
     match cli.command {
         None => default_run(),
-        Some(Command::Pulloff { params, json }) => print::pull_off_line(&params.input(None)?, json),
+        Some(Command::Pulloff { params, tol, json }) => {
+            let input = params.input(None)?;
+            let input = match tol {
+                Some(tol) => input.with_tolerance("--tol", tol)?,
+                None => input,
+            };
+            print::pull_off_line(&input, json)
+        }
         Some(Command::Sweep {
             parameter,
             from,

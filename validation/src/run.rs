@@ -4,7 +4,7 @@ use std::path::Path;
 
 use tabor_framework::prelude::*;
 use tabor_models::error::ParameterError;
-use tabor_models::micro::{MicroProblem, PullOff, DEFAULT_SPACING};
+use tabor_models::micro::{MicroProblem, PullOff, DEFAULT_SPACING, DEFAULT_TOLERANCE};
 use tabor_models::tabor::{Dimensionless, Regime, SiInput};
 use tabor_models::traction::Lj39;
 
@@ -22,7 +22,13 @@ pub struct Input {
     pub dimensionless: Dimensionless,
     /// SI input, if given.
     pub si: Option<SiInput>,
+    /// Relative tolerance on F_c (default [`DEFAULT_TOLERANCE`]).
+    pub tolerance: f64,
 }
+
+/// Tolerances on F_c accepted: below 1e-10 the two-mesh difference is
+/// rounding, above 1e-2 it no longer estimates the error.
+pub const TOLERANCE_RANGE: (f64, f64) = (1e-10, 1e-2);
 
 /// The built-in example: monolayer graphene over a 2 µm-radius hole, probed
 /// by a 400 nm sphere, with the γ of the paper's Fig 5 middle case (λ_E = 10).
@@ -49,6 +55,7 @@ impl Input {
         Ok(Self {
             dimensionless,
             si: Some(si),
+            tolerance: DEFAULT_TOLERANCE,
         })
     }
 
@@ -61,16 +68,35 @@ impl Input {
         Ok(Self {
             dimensionless: d,
             si: None,
+            tolerance: DEFAULT_TOLERANCE,
         })
     }
 
+    /// The same input with relative tolerance `tolerance` on F_c, named
+    /// `name` in messages.
+    ///
+    /// # Errors
+    /// [`JobError::Parameter`] outside `[1e-10, 1e-2]`.
+    pub fn with_tolerance(self, name: &str, tolerance: f64) -> Result<Self, JobError> {
+        if !(TOLERANCE_RANGE.0..=TOLERANCE_RANGE.1).contains(&tolerance) {
+            return Err(JobError::Parameter(ParameterError::new(
+                name,
+                tolerance,
+                format!("[{:e}, {:e}]", TOLERANCE_RANGE.0, TOLERANCE_RANGE.1),
+            )));
+        }
+        Ok(Self { tolerance, ..self })
+    }
+
     fn problem(&self) -> Result<MicroProblem<Lj39>, JobError> {
-        Ok(MicroProblem::rescaled(
+        let mut problem = MicroProblem::rescaled(
             Lj39,
             &self.dimensionless,
             DEFAULT_SPACING,
             Scheme::Collocation,
-        )?)
+        )?;
+        problem.tolerance = self.tolerance;
+        Ok(problem)
     }
 }
 

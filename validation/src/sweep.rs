@@ -116,13 +116,15 @@ pub fn sweep_inputs(
             }
         })?;
     }
+    // Each value from the lower end, so that a range and its reverse hold
+    // the same numbers.
+    let (lo, hi) = (from.min(to), from.max(to));
+    let value = |j: usize| lo * (hi / lo).powf(j as f64 / (points - 1) as f64);
     let inputs: Vec<Dimensionless> = (0..points)
         .map(|k| {
             let mut d = base;
-            parameter.set(
-                &mut d,
-                from * (to / from).powf(k as f64 / (points - 1) as f64),
-            );
+            let j = if from <= to { k } else { points - 1 - k };
+            parameter.set(&mut d, value(j));
             d
         })
         .collect();
@@ -183,11 +185,8 @@ pub fn sweep_job(
     crate::sweep_threads::sweep_parallel(&inputs, jobs, stop, |rx| {
         let mut pending = std::collections::BTreeMap::new();
         for (k, result) in rx {
-            // Near the meeting point of the two ends a point may come twice:
-            // the first result is kept (a success over a failure).
-            if k < written || matches!(pending.get(&k), Some(Ok(_))) {
-                continue;
-            }
+            // Points come out of order (the upper part of the range is swept
+            // downward); rows are written in order.
             pending.insert(k, result);
             while failure.is_none() {
                 let Some(result) = pending.remove(&written) else {

@@ -1,93 +1,95 @@
-//! A λ sweep on several threads without losing its warm starts.
+//! A λ sweep on one or two threads with the same rows either way.
 //!
 //! Warm fold solves chain each point to the one before, so a sweep cannot be
-//! dealt out point by point. Cutting the range into equal contiguous pieces
-//! left one thread idle: the cost of a point grows steeply with λ (the
-//! 51-point Fig 4a sweep: 0.43 s for its lower half, 1.9 s for its upper
-//! half). So each piece is swept from both ends at once, upward from its
-//! first point and downward from its last, and the two meet wherever their
-//! costs balance. Each direction keeps its warm starts; near the meeting
-//! point one point may be computed twice, and the first result is kept.
-//! The downward sweep only helps: if it fails (its cold start at the top is
-//! the hardest one), it stops and the upward sweep carries on alone.
+//! dealt out point by point, and which points start cold decides the last
+//! digits of every warm one. So the schedule is fixed by the inputs alone:
+//! the range is put in increasing λ, cut once where the estimated costs of
+//! the two parts balance (a point costs about `1 + √λ`: the 51-point Fig 4a
+//! sweep spends 0.43 s below its middle and 1.9 s above), and the lower
+//! part is swept upward from its first point, the upper part downward from
+//! its last. `jobs` only says whether the two parts run one after the other
+//! or at once: ascending, descending, one thread or two, the rows agree.
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::mpsc::{channel, Receiver};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{channel, Receiver, Sender};
 
 use tabor_framework::prelude::Scheme;
 use tabor_models::micro::{sweep, SweepPoint, DEFAULT_SPACING};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::Lj39;
 
-/// A sweep point by its index in the range, or why the upward sweep stopped there.
+/// A sweep point by its index in the range, or why the sweep stopped there.
 pub(crate) type Indexed = (usize, Result<SweepPoint, String>);
 
-/// Where the two sweeps of a piece have got to: every index below `low` and
-/// every index from `high` on is done.
-struct Meeting {
-    low: AtomicUsize,
-    high: AtomicUsize,
-}
-
-/// Sweep `inputs` on up to `jobs` threads, handing the stream of points
-/// (in the order they are done) to `receive`, which runs on this thread
-/// meanwhile; `stop` ends every sweep after its current point.
+/// Sweep `inputs` (on two threads if `jobs ≥ 2`), handing the stream of
+/// points (in the order they are done) to `receive`, which runs on this
+/// thread meanwhile; `stop` ends every sweep after its current point.
 pub(crate) fn sweep_parallel(
     inputs: &[Dimensionless],
     jobs: usize,
     stop: &AtomicBool,
     receive: impl FnOnce(Receiver<Indexed>),
 ) {
-    let both_ends = jobs >= 2;
-    let piece = inputs.len().div_ceil((jobs / 2).max(1)).max(1);
-    let meetings: Vec<Meeting> = inputs
-        .chunks(piece)
-        .enumerate()
-        .map(|(c, chunk)| Meeting {
-            low: AtomicUsize::new(c * piece),
-            high: AtomicUsize::new(c * piece + chunk.len()),
-        })
-        .collect();
+    let n = inputs.len();
+    // Index k of the increasing order is input `at(k)`.
+    let descending = n > 1 && inputs[0].lambda() > inputs[n - 1].lambda();
+    let at = move |k: usize| if descending { n - 1 - k } else { k };
+    let increasing: Vec<Dimensionless> = (0..n).map(|k| inputs[at(k)]).collect();
+    let cut = balanced_cut(&increasing);
+    let (lower, upper) = increasing.split_at(cut);
     let (tx, rx) = channel::<Indexed>();
     std::thread::scope(|scope| {
-        for ((c, chunk), meeting) in inputs.chunks(piece).enumerate().zip(&meetings) {
-            let base = c * piece;
-            let up = tx.clone();
+        let up = tx.clone();
+        let down = tx;
+        let upward = move || run(lower, (0..cut).map(at).collect(), &up, stop);
+        let downward = move || {
+            let reversed: Vec<Dimensionless> = upper.iter().rev().copied().collect();
+            run(&reversed, (cut..n).rev().map(at).collect(), &down, stop)
+        };
+        if jobs >= 2 {
+            scope.spawn(upward);
+            scope.spawn(downward);
+        } else {
             scope.spawn(move || {
-                let mut k = base;
-                let result = sweep(&Lj39, chunk, DEFAULT_SPACING, Scheme::Collocation, |p| {
-                    let sent = up.send((k, Ok(p.clone()))).is_ok();
-                    k += 1;
-                    meeting.low.store(k, Ordering::SeqCst);
-                    sent && k < meeting.high.load(Ordering::SeqCst) && !stop.load(Ordering::SeqCst)
-                });
-                if let Err(e) = result {
-                    let _ = up.send((k, Err(e.to_string())));
-                }
+                upward();
+                downward();
             });
-            if both_ends && chunk.len() > 1 {
-                let down = tx.clone();
-                scope.spawn(move || {
-                    let reversed: Vec<Dimensionless> = chunk.iter().rev().copied().collect();
-                    let mut k = base + chunk.len();
-                    // A failure here is not reported: the upward sweep covers the rest.
-                    let _ = sweep(
-                        &Lj39,
-                        &reversed,
-                        DEFAULT_SPACING,
-                        Scheme::Collocation,
-                        |p| {
-                            k -= 1;
-                            let sent = down.send((k, Ok(p.clone()))).is_ok();
-                            meeting.high.store(k, Ordering::SeqCst);
-                            sent && k > meeting.low.load(Ordering::SeqCst)
-                                && !stop.load(Ordering::SeqCst)
-                        },
-                    );
-                });
-            }
         }
-        drop(tx);
         receive(rx);
     });
+}
+
+/// Sweep `part` in order, sending each point under its index from `indices`.
+fn run(part: &[Dimensionless], indices: Vec<usize>, tx: &Sender<Indexed>, stop: &AtomicBool) {
+    if part.is_empty() {
+        return;
+    }
+    let mut k = 0;
+    let result = sweep(&Lj39, part, DEFAULT_SPACING, Scheme::Collocation, |p| {
+        let sent = tx.send((indices[k], Ok(p.clone()))).is_ok();
+        k += 1;
+        sent && !stop.load(Ordering::SeqCst)
+    });
+    if let Err(e) = result {
+        let _ = tx.send((indices[k], Err(e.to_string())));
+    }
+}
+
+/// Where to cut increasing inputs so that both parts cost about the same,
+/// with at least one point in each part of a range of two or more.
+fn balanced_cut(increasing: &[Dimensionless]) -> usize {
+    let n = increasing.len();
+    if n < 2 {
+        return n;
+    }
+    let cost: Vec<f64> = increasing.iter().map(|d| 1.0 + d.lambda().sqrt()).collect();
+    let total: f64 = cost.iter().sum();
+    let mut below = 0.0;
+    for (k, c) in cost.iter().enumerate() {
+        if below + c > 0.5 * total {
+            return k.clamp(1, n - 1);
+        }
+        below += c;
+    }
+    n - 1
 }

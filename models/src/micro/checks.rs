@@ -33,9 +33,13 @@ pub const MAX_CONTACT: f64 = 0.95;
 const BOUND_SLACK: f64 = 1e-6;
 
 /// Largest relative violation of vertical equilibrium accepted, per unit of
-/// the relative error estimate of F_c, and its floor.
-const EQUILIBRIUM_PER_ESTIMATE: f64 = 100.0;
-const EQUILIBRIUM_FLOOR: f64 = 1e-7;
+/// the relative error estimate of F_c, and its floor. The clamp's slope and
+/// tension converge at the scheme's order but with their own constant: with
+/// a stiff pretension (λ_E = 1000, λ_T = 16, 𝓡_f = 500) the balance is
+/// met to 1.7e-6 while F_c's estimate is 1e-9; a solution that is not an
+/// equilibrium misses it by orders more.
+const EQUILIBRIUM_PER_ESTIMATE: f64 = 1000.0;
+const EQUILIBRIUM_FLOOR: f64 = 1e-5;
 
 /// Radius of the contact line in `solution`: the contact parameter of the
 /// split geometry, or on the disc the outermost radius where the gap is

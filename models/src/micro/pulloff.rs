@@ -130,6 +130,8 @@ impl<L: TractionLaw> MicroProblem<L> {
                     return Err(ModelError::PeakBeforeStart {
                         delta_start: first.parameter,
                         force: first.outputs[0],
+                        contact: first.free.first().copied().unwrap_or(0.0),
+                        rf,
                     });
                 }
             }

@@ -51,6 +51,7 @@ pub fn sweep<L: TractionLaw>(
             .filter(|last| last.pull_off.geometry == problem.geometry())
             .and_then(|last| {
                 let kind = last.pull_off.kind;
+                let level = pieces.level.max(pieces_for(&last.input, input));
                 let (fold, deepest) = warm_fold(
                     law,
                     &last.input,
@@ -58,7 +59,7 @@ pub fn sweep<L: TractionLaw>(
                     (kind, &last.pull_off.located),
                     spacing,
                     scheme,
-                    (0, pieces.level),
+                    (0, level),
                 )
                 .ok()?;
                 pieces.after(deepest);
@@ -85,6 +86,40 @@ pub fn sweep<L: TractionLaw>(
         }
     }
     Ok(points)
+}
+
+/// Largest factor by which a sub-parameter may change in one warm piece,
+/// `10^(1/8)`: eight pieces a decade. Newton on the fold system from a
+/// fold a decade away can land on another fold (λ_E = 1 → 0.1 in one
+/// step gave F_c = 1.4676, a stationary force on the unstable branch,
+/// against 1.7627); in pieces this small it follows the pull-off point
+/// (the Fig 4a sweep's steps, 10^0.1, stay whole).
+const MAX_PIECE: f64 = 0.287_823_136_624_255_8;
+
+/// Level (the step cut into `2^level` pieces) that keeps every
+/// sub-parameter's change per piece within [`MAX_PIECE`] in `ln`.
+fn pieces_for(from: &Dimensionless, to: &Dimensionless) -> usize {
+    let change = |a: f64, b: f64| {
+        if a.is_finite() && b.is_finite() {
+            (b / a).ln().abs()
+        } else if a == b {
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    };
+    let widest = [
+        change(from.lambda_e, to.lambda_e),
+        change(from.lambda_t, to.lambda_t),
+        change(from.lambda_p, to.lambda_p),
+        change(from.rf_bar, to.rf_bar),
+    ]
+    .into_iter()
+    .fold(0.0, f64::max);
+    if !widest.is_finite() {
+        return MAX_HALVINGS;
+    }
+    ((widest / MAX_PIECE).log2().ceil().max(0.0) as usize).min(MAX_HALVINGS)
 }
 
 /// Halvings of the parameter step allowed when a warm start fails.
