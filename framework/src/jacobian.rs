@@ -20,6 +20,11 @@ use crate::mesh::Mesh;
 use crate::model::Model;
 use crate::scalar::Scalar;
 
+/// Fraction of a state's largest magnitude over the mesh below which its
+/// values count as rounding in the residual test's row magnitudes (with the
+/// default residual tolerance 1e-9, rows are then met to 1e-15 of it).
+pub const ROUNDOFF_SCALE: f64 = 1e-6;
+
 /// The Jacobian of a discretised BVP in block form (see [`crate::discretise`]).
 #[derive(Clone, Debug, Default)]
 pub struct Jacobian {
@@ -150,11 +155,30 @@ impl Jacobian {
         self.for_each(|r, c, a| out[r] += a * v[c]);
     }
 
-    /// Row magnitudes `Σ_j |J_rj| (|u_j| + floor)`: the size of the terms that
-    /// cancel in each residual row, used to make the residual test scale-free.
+    /// Row magnitudes `Σ_j |J_rj| (|u_j| + floor_j)`: the size of the terms
+    /// that cancel in each residual row, used to make the residual test
+    /// scale-free. A nodal unknown's floor is `floor` plus
+    /// [`ROUNDOFF_SCALE`] times its state's largest magnitude over the mesh:
+    /// a row whose terms are all near zero where the state is large
+    /// elsewhere (a symmetry condition `y'(0) = 0` of a state that reaches
+    /// 10⁵ further out) is met when it is zero to that state's rounding,
+    /// not to `floor` (which no iterate reaches).
     pub fn row_magnitudes(&self, u: &[f64], floor: f64) -> Vec<f64> {
         let (m, w, n) = (self.states, self.local_width(), self.intervals);
-        let weight: Vec<f64> = u.iter().map(|v| v.abs() + floor).collect();
+        let mut largest = vec![0.0_f64; m];
+        for node in u[..(n + 1) * m].chunks_exact(m) {
+            for (l, v) in largest.iter_mut().zip(node) {
+                *l = l.max(v.abs());
+            }
+        }
+        let weight: Vec<f64> = u
+            .iter()
+            .enumerate()
+            .map(|(j, v)| {
+                let state_floor = largest.get(j % m).filter(|_| j < (n + 1) * m);
+                v.abs() + floor + state_floor.map_or(0.0, |l| ROUNDOFF_SCALE * l)
+            })
+            .collect();
         let params = &weight[(n + 1) * m..];
         let dot = |row: &[f64], weights: &[f64]| -> f64 {
             row.iter().zip(weights).map(|(a, b)| a.abs() * b).sum()

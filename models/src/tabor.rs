@@ -51,6 +51,8 @@ pub struct Dimensionless {
 /// that the contact radius √λ exceeds any reasonable mesh (and the limit is
 /// the JKR-type value anyway).
 pub const LAMBDA_MAX: f64 = 1e6;
+/// Largest 𝓡_f accepted (a millimetre hole under a micrometre tip is ~6·10⁴).
+pub const RF_BAR_MAX: f64 = 1e5;
 /// Smallest sub-parameter accepted (the Bradley limit is reached far above it).
 pub const LAMBDA_MIN: f64 = 1e-8;
 
@@ -200,7 +202,13 @@ impl Dimensionless {
         check_lambda("lambda_e", self.lambda_e, false)?;
         check_lambda("lambda_t", self.lambda_t, true)?;
         check_lambda("lambda_p", self.lambda_p, true)?;
-        check_open("rf_bar", self.rf_bar, 1.0, 1e5)?;
+        if !(self.rf_bar > 1.0 && self.rf_bar <= RF_BAR_MAX) {
+            return Err(ParameterError::new(
+                "rf_bar",
+                self.rf_bar,
+                format!("(1, {RF_BAR_MAX:e}]"),
+            ));
+        }
         check_nu(self.nu)?;
         Ok(())
     }

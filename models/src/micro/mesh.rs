@@ -4,7 +4,8 @@
 //! The contact radius scales as `√λ` (in units of √(z0 R_s)) and the
 //! contact line has a width of order one, so the fine zone spans
 //! `[0, min(𝓡_f, 2√λ + 8)]` with spacing `h`, and the spacing then grows by
-//! 8 % per interval up to `𝓡_f/25`. Below λ = 0.1 (the Bradley-like regime,
+//! 8 % per interval up to `𝓡_f/25` (at the default `h`; it scales with `h`,
+//! so that refining `h` refines the whole mesh). Below λ = 0.1 (the Bradley-like regime,
 //! no contact line: the traction varies on the scale of the gap, which is
 //! of order one) the fine spacing widens smoothly to `2h` at λ ≤ 0.025. At
 //! the default `h = 0.05` this is 140–300 intervals for F_c to a few 1e-7
@@ -44,6 +45,8 @@ pub fn micro_mesh(rf: f64, lambda: f64, h: f64, curvature: f64) -> Result<Mesh, 
         });
     }
     let narrowing = (1.0 + curvature).sqrt().recip();
+    // The far field's spacing, 𝓡_f/25 at the default h, refines with h.
+    let far = rf / 25.0 * h / DEFAULT_SPACING;
     let h = h * (BRADLEY_LAMBDA / lambda).sqrt().clamp(1.0, 2.0) * narrowing;
     let fine_end = ((2.0 * lambda.sqrt() + 8.0) * narrowing).min(rf);
     let fine = (fine_end / h).ceil().max(1.0) as usize;
@@ -52,7 +55,7 @@ pub fn micro_mesh(rf: f64, lambda: f64, h: f64, curvature: f64) -> Result<Mesh, 
         .collect();
     let mut x = fine_end;
     let mut dx = fine_end / fine as f64;
-    let max_dx = (rf / 25.0).max(dx);
+    let max_dx = far.max(dx);
     while x < rf {
         dx = (dx * 1.08).min(max_dx);
         if x + 1.5 * dx >= rf {

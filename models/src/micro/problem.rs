@@ -159,7 +159,7 @@ impl<L: TractionLaw> MicroProblem<L> {
         let curvature = bulge.as_ref().map_or(0.0, |b| b.curvature);
         let mesh = match model.geometry {
             Geometry::Disc => micro_mesh(model.rf, lambda, spacing, curvature),
-            Geometry::Split => split_mesh(lambda, spacing),
+            Geometry::Split => split_mesh(lambda, spacing, model.outer_stretch),
         }
         .map_err(tabor_framework::error::SetupError::from)?;
         let split = model.geometry == Geometry::Split;

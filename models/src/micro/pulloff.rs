@@ -233,26 +233,26 @@ impl<L: TractionLaw> MicroProblem<L> {
         let mut refined = self.problem.clone();
         refined.mesh = self.problem.mesh.halved();
         // Under a high bulge the two meshes' bulge heights differ by more
-        // than the width of the maximum (0.2 z0 at 2·10⁶ z0): the same
-        // configuration sits at Δ shifted by that difference.
-        let w_c_fine = match (&self.bulge, self.geometry()) {
-            (Some(bulge), Geometry::Disc) => bulge.apex_on(&refined, &self.newton)?,
-            _ => w_c,
+        // than the width of the maximum (0.2 z0 at 2·10⁶ z0), so the same
+        // configuration sits at another Δ on the halved mesh: there the
+        // maximum is re-located with Δ free, as a jump-out always is.
+        let stationary = kind == PullOffKind::ForceMaximum
+            && !(self.bulge.is_some() && self.geometry() == Geometry::Disc);
+        let fine = if stationary {
+            let n = refined.parameter_values().len();
+            refined.set_values(&coarse.solution.params[..n]);
+            refined.solve(&Guess::Solution(&coarse.solution), &self.newton)?
+        } else {
+            Self::relocate(&refined, kind, &coarse, &self.newton)?.solution
         };
-        let fine = match kind {
-            PullOffKind::ForceMaximum => {
-                let n = refined.parameter_values().len();
-                refined.set_values(&coarse.solution.params[..n]);
-                let delta = coarse.solution.params[param::DELTA];
-                refined.set("delta", delta + w_c_fine - w_c)?;
-                refined.solve(&Guess::Solution(&coarse.solution), &self.newton)?
-            }
-            PullOffKind::JumpOut => Self::relocate(&refined, kind, &coarse, &self.newton)?.solution,
-        };
-        let w_c = w_c_fine;
         let (f_coarse, f_fine) = (coarse.solution.outputs[0], fine.outputs[0]);
         let order = self.problem.scheme.order() as i32;
-        let delta_c = fine.params[param::DELTA];
+        // Δ_c and so H_c from the mesh W_c came from: under a bulge the base.
+        let delta_c = if stationary || self.bulge.is_none() {
+            fine.params[param::DELTA]
+        } else {
+            coarse.solution.params[param::DELTA]
+        };
         Ok(PullOff {
             kind,
             f_c: f_fine,

@@ -46,13 +46,27 @@ impl<L: TractionLaw> MicroProblem<L> {
         (load * rf * rf / values[param::COMPATIBILITY]).cbrt()
     }
 
-    /// The attached state at `Δ = delta`.
+    /// The attached state at `Δ = delta`: on the disc under pressure first
+    /// by Newton from the bulge with the sphere moved to `delta` (where the
+    /// adhesion deflects the stiff bulge little, as in the Bradley-like
+    /// regime, this is one solve, and the tension homotopy from a flat
+    /// membrane cannot climb a bulge 10⁷ z0 high), else by the homotopy.
     ///
     /// # Errors
     /// [`ModelError::Solve`] if the homotopy fails.
     pub fn attached(&self, delta: f64) -> Result<Solution, ModelError> {
         let mut problem = self.problem.clone();
         problem.set("delta", delta)?;
+        if let (Some(bulge), Geometry::Disc) = (&self.bulge, self.geometry()) {
+            let mut start = bulge.solution.clone();
+            let shift = start.params[param::DELTA] - delta;
+            let m = start.states;
+            start.values.iter_mut().step_by(m).for_each(|v| *v += shift);
+            start.params[param::DELTA] = delta;
+            if let Ok(solution) = problem.solve(&Guess::Solution(&start), &self.newton) {
+                return Ok(solution);
+            }
+        }
         solve_from_flat(&mut problem, &self.newton)
     }
 

@@ -95,22 +95,24 @@ const MAX_SPACING_PER_H: f64 = 0.8;
 /// Growth of the spacing per interval away from the cut.
 const GROWTH: f64 = 1.1;
 
-/// The ξ-mesh for Tabor parameter `lambda`: radial spacing
+/// The ξ-mesh for Tabor parameter `lambda` and outer stretch `stretch`
+/// ([`outer_stretch`]; the far-field spacing shrinks by `1/(1 + stretch)`): radial spacing
 /// `h √(min(1, 10/λ))` at the cut for contact radii up to `2√λ + 2`
 /// (an upper bound of the contact radius along a retraction), growing by
 /// 10 % per interval away from it up to `0.8 h`.
 ///
 /// # Errors
 /// [`MeshError`] for non-positive or non-finite input.
-pub fn split_mesh(lambda: f64, h: f64) -> Result<Mesh, MeshError> {
-    if !(h > 0.0 && lambda > 0.0 && lambda.is_finite() && h.is_finite()) {
+pub fn split_mesh(lambda: f64, h: f64, stretch: f64) -> Result<Mesh, MeshError> {
+    if !(h > 0.0 && lambda > 0.0 && lambda.is_finite() && h.is_finite() && stretch >= 0.0) {
         return Err(MeshError::Grading {
             focus: lambda,
             ratio: h,
         });
     }
     let radial = h * (10.0 / lambda).min(1.0).sqrt();
-    let max_spacing = MAX_SPACING_PER_H * h;
+    // A stretched outer map spans more decades of R per unit of ξ.
+    let max_spacing = MAX_SPACING_PER_H * h / (1.0 + stretch);
     let mut dx = (radial / (2.0 * lambda.sqrt() + 2.0)).min(max_spacing);
     let mut from_cut = vec![0.0];
     let mut x = 0.0;
