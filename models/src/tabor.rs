@@ -47,14 +47,15 @@ pub struct Dimensionless {
     pub nu: f64,
 }
 
-/// Largest sub-parameter accepted: beyond it the membrane is so compliant
-/// that the contact radius √λ exceeds any reasonable mesh (and the limit is
-/// the JKR-type value anyway).
-pub const LAMBDA_MAX: f64 = 1e6;
+/// Largest sub-parameter accepted. The box [1e-3, 1e3] is verified point by
+/// point (README, "Trust"); out to 1e-4 and 1e4 results are still checked,
+/// and λ_E = 1e6 took 33 s to fail: past these bounds F_c is within 1e-4
+/// of its limit (2 or 1) anyway.
+pub const LAMBDA_MAX: f64 = 1e4;
 /// Largest 𝓡_f accepted (a millimetre hole under a micrometre tip is ~6·10⁴).
 pub const RF_BAR_MAX: f64 = 1e5;
-/// Smallest sub-parameter accepted (the Bradley limit is reached far above it).
-pub const LAMBDA_MIN: f64 = 1e-8;
+/// Smallest sub-parameter accepted (see [`LAMBDA_MAX`]).
+pub const LAMBDA_MIN: f64 = 1e-4;
 
 /// Validate a Poisson ratio.
 ///

@@ -81,7 +81,17 @@ fn command_line_corpus() {
         ),
         (
             vec!["pulloff", "--lambda-e", "1e308", "--rf-bar", "100"],
-            "--lambda-e = 1e308 is outside [1e-8, 1e6]",
+            "--lambda-e = 1e308 is outside [1e-4, 1e4]",
+        ),
+        // Outside the accepted range: refused before any solve (λ_E = 1e-8
+        // failed with exit 1, 1e6 after 33 s).
+        (
+            vec!["pulloff", "--lambda-e", "1e-8", "--rf-bar", "100"],
+            "--lambda-e = 1e-8 is outside [1e-4, 1e4]",
+        ),
+        (
+            vec!["pulloff", "--lambda-e", "1e6", "--rf-bar", "100"],
+            "--lambda-e = 1000000 is outside [1e-4, 1e4]",
         ),
         (
             vec!["pulloff", "--lambda-e", "1e-320", "--rf-bar", "100"],
@@ -285,7 +295,7 @@ fn command_line_corpus() {
                 ],
                 &[],
             ),
-            "--to = 10000000 is outside [1e-8, 1e6]",
+            "--to = 10000000 is outside [1e-4, 1e4]",
         ),
         (
             sweep(&["--points", "1", "--out", csv]),
