@@ -9,6 +9,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod config;
+pub mod curve;
 pub mod exit;
 pub mod input;
 pub mod interrupt;

@@ -214,7 +214,7 @@ fn default_run() -> Result<(), JobError> {
     output::check_writable(&svg, None)?;
     println!("tabor: graphene (Et = 340 N/m, nu = 0.165) over a 2 um-radius hole, 400 nm sphere, z0 = 1 nm, gamma = 0.2125 J/m2");
     let report = print::pull_off_table(&input)?;
-    let points = run::curve(&input, Some(1.3 * report.h_c + 5.0))?;
+    let points = run::curve(&input, Some(1.3 * report.h_c + 5.0))?.points;
     run::write_curve_csv(&csv, &points)?;
     run::write_curve_svg(
         &svg,
@@ -309,18 +309,7 @@ fn execute(cli: Cli) -> Result<(), JobError> {
                 let range = "(-0.2, inf) (the branch starts at H = -0.2)";
                 return Err(named(ParameterError::new("h_max", h, range).into()));
             }
-            output::check_writable(&out, Some("--out"))?;
-            let points = run::curve(&input, h_max)?;
-            run::write_curve_csv(&out, &points)?;
-            if json {
-                println!(
-                    "{}",
-                    serde_json::json!({"out": out.display().to_string(), "points": points.len()})
-                );
-            } else {
-                println!("wrote {} ({} points)", out.display(), points.len());
-            }
-            Ok(())
+            run::curve_job(&input, h_max, &out, json)
         }
     }
 }

@@ -8,8 +8,9 @@ use tabor_models::micro::{MicroProblem, PullOff, DEFAULT_SPACING, DEFAULT_TOLERA
 use tabor_models::tabor::{Dimensionless, Regime, SiInput};
 use tabor_models::traction::Lj39;
 
-use crate::plot::{line_plot, Axes, Series, Style};
-
+pub use crate::curve::{
+    curve, curve_job, write_curve_csv, write_curve_svg, Curve, CurvePoint, Ended,
+};
 pub use crate::exit::JobError;
 pub use crate::reproduce::job::{reproduce_job, Figure};
 pub use crate::sweep::{sweep_inputs, sweep_job, Swept};
@@ -88,7 +89,7 @@ impl Input {
         Ok(Self { tolerance, ..self })
     }
 
-    fn problem(&self) -> Result<MicroProblem<Lj39>, JobError> {
+    pub(crate) fn problem(&self) -> Result<MicroProblem<Lj39>, JobError> {
         let mut problem = MicroProblem::rescaled(
             Lj39,
             &self.dimensionless,
@@ -185,107 +186,9 @@ pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), JobError> {
     Ok((report, result))
 }
 
-/// One point of a force–displacement curve.
-#[derive(Clone, Copy, Debug, serde::Serialize)]
-pub struct CurvePoint {
-    /// The authors' displacement H = Δ − 1 − W_c.
-    #[serde(rename = "H")]
-    pub h: f64,
-    /// Force in units of πγR_s.
-    #[serde(rename = "F")]
-    pub f: f64,
-    /// Stable under displacement control (1, or 0).
-    #[serde(serialize_with = "as_digit")]
-    pub stable: bool,
-}
-
 /// `true` as 1, `false` as 0 (the CSV columns `stable`, `warm`).
-fn as_digit<S: serde::Serializer>(v: &bool, s: S) -> Result<S::Ok, S::Error> {
+pub(crate) fn as_digit<S: serde::Serializer>(v: &bool, s: S) -> Result<S::Ok, S::Error> {
     s.serialize_u8(u8::from(*v))
-}
-
-/// The whole retraction branch F(H), through jump-out and jump-in, up to
-/// `h_max` (default: past the pull-off, see [`MicroProblem::retraction`]).
-///
-/// # Errors
-/// [`JobError`] for bad input or a failed continuation.
-pub fn curve(input: &Input, h_max: Option<f64>) -> Result<Vec<CurvePoint>, JobError> {
-    let problem = input.problem()?.for_whole_branch(DEFAULT_SPACING)?;
-    let w_c = problem.bulge_height();
-    let retraction = problem.retraction(h_max.map(|h| h + 1.0 + w_c), false, &mut ())?;
-    Ok(retraction
-        .branch
-        .points
-        .iter()
-        .map(|p| CurvePoint {
-            h: p.parameter - 1.0 - w_c,
-            f: p.outputs[0],
-            stable: p.stable.unwrap_or(true),
-        })
-        .collect())
-}
-
-/// Write a curve as CSV (`H,F,stable`), replacing `path` only once complete.
-///
-/// # Errors
-/// [`JobError::Input`] for an unwritable path, [`JobError::Output`] for a failed write.
-pub fn write_curve_csv(path: &Path, points: &[CurvePoint]) -> Result<(), JobError> {
-    crate::output::write_csv(path, points)
-}
-
-/// Write a curve as SVG: stable parts and unstable parts as separate series,
-/// with the Bradley (2) and JKR-type (1) limits as dashed lines.
-///
-/// # Errors
-/// [`JobError::Output`].
-pub fn write_curve_svg(
-    path: &Path,
-    title: &str,
-    x_label: &str,
-    x_scale: f64,
-    points: &[CurvePoint],
-) -> Result<(), JobError> {
-    // Runs of equal stability, so that no line joins the two stable branches.
-    let mut runs: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
-    for p in points {
-        match runs.last_mut() {
-            Some((stable, run)) if *stable == p.stable => run.push((p.h * x_scale, p.f)),
-            _ => runs.push((p.stable, vec![(p.h * x_scale, p.f)])),
-        }
-    }
-    let pick = |want: bool| -> Vec<Vec<(f64, f64)>> {
-        runs.iter()
-            .filter(|(s, _)| *s == want)
-            .map(|(_, r)| r.clone())
-            .collect()
-    };
-    let mut series = vec![Series {
-        label: "stable".into(),
-        segments: pick(true),
-        style: Style::Line,
-        color: 0,
-    }];
-    let unstable = pick(false);
-    if !unstable.is_empty() {
-        series.push(Series {
-            label: "unstable (between jump-out and jump-in)".into(),
-            segments: unstable,
-            style: Style::Dashed,
-            color: 1,
-        });
-    }
-    line_plot(
-        path,
-        &Axes {
-            title,
-            x_label,
-            y_label: "F / (pi gamma R_s)",
-            x_log: false,
-        },
-        &series,
-        &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],
-    )
-    .map_err(JobError::Output)
 }
 
 /// One CSV row of the macro branch.

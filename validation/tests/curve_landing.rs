@@ -1,0 +1,114 @@
+//! `tabor curve` ends exactly on `--h-max` when that bound ended it, and
+//! says why a branch ended (λ_E = 1, 𝓡_f = 100: a disc branch retracted
+//! from the pressed-in start).
+
+mod common;
+
+use approx::{assert_abs_diff_eq, assert_relative_eq};
+use common::{scratch, tabor};
+use tabor_models::tabor::Dimensionless;
+use tabor_validation::run::{curve, Curve, Ended, Input};
+
+fn input() -> Input {
+    Input::from_dimensionless(Dimensionless {
+        lambda_e: 1.0,
+        lambda_t: f64::INFINITY,
+        lambda_p: f64::INFINITY,
+        rf_bar: 100.0,
+        nu: 0.165,
+    })
+    .unwrap()
+}
+
+/// The value at `x` of the polynomial through `points`.
+fn lagrange(points: &[(f64, f64)], x: f64) -> f64 {
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, &(xi, yi))| {
+            points
+                .iter()
+                .enumerate()
+                .filter(|&(j, _)| j != i)
+                .fold(yi, |acc, (_, &(xj, _))| acc * (x - xj) / (xi - xj))
+        })
+        .sum()
+}
+
+/// The curve to `h_max` ends there, on a stable point whose force is the
+/// original branch's (traced without the bound) interpolated to `h_max`:
+/// linearly between the two neighbours to within the interpolation's own
+/// error (F is convex here: 2.4e-3 at H = 20), by the cubic through four to 1e-4.
+fn check_landing(h_max: f64, whole: &Curve) {
+    let landed = curve(&input(), Some(h_max)).unwrap();
+    assert_eq!(landed.ended, Ended::ReachedHMax);
+    let last = *landed.points.last().unwrap();
+    assert_abs_diff_eq!(last.h, h_max, epsilon = 1e-12);
+    assert!(last.stable);
+    let n = landed.points.len();
+    // Every point before the landing is the original branch's.
+    for (a, b) in landed.points[..n - 1].iter().zip(&whole.points) {
+        assert_eq!((a.h, a.f), (b.h, b.f));
+    }
+    let near: Vec<(f64, f64)> = whole.points.iter().map(|p| (p.h, p.f)).collect();
+    let beyond = near.iter().position(|&(h, _)| h > h_max).unwrap();
+    assert_eq!(
+        beyond,
+        n - 1,
+        "the landing replaces the step past the bound"
+    );
+    let linear = lagrange(&near[beyond - 1..=beyond], h_max);
+    assert_relative_eq!(last.f, linear, max_relative = 5e-3);
+    let cubic = lagrange(&near[beyond.max(2) - 2..beyond + 2], h_max);
+    assert_relative_eq!(last.f, cubic, max_relative = 1e-4);
+}
+
+#[test]
+fn lands_on_h_max() {
+    let whole = curve(&input(), None).unwrap();
+    assert_eq!(whole.ended, Ended::DefaultEnd);
+    check_landing(0.0, &whole);
+    check_landing(20.0, &whole);
+}
+
+#[test]
+fn reason_in_json_and_words() {
+    let dir = scratch("curve-landing");
+    let out = dir.join("c.csv");
+    let out = out.to_str().unwrap();
+    let base = ["curve", "--lambda-e", "1", "--rf-bar", "100", "--out", out];
+    let (code, stdout, _) = tabor(&[&base[..], &["--h-max", "0", "--json"]].concat());
+    assert_eq!(code, 0);
+    let json: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+    assert_eq!(json["ended"], "reached_h_max");
+    assert_abs_diff_eq!(json["h_last"].as_f64().unwrap(), 0.0, epsilon = 1e-12);
+    let (code, stdout, _) = tabor(&[&base[..], &["--h-max", "20"]].concat());
+    assert_eq!(code, 0);
+    assert!(stdout.contains("ended: reached H = 20"), "{stdout}");
+}
+
+/// A bound the step limit does not reach is a failure (exit 1) saying how
+/// far the branch got, and the CSV keeps every point computed.
+#[test]
+fn step_limit_short_of_h_max_fails_and_keeps_the_csv() {
+    let dir = scratch("curve-step-limit");
+    let out = dir.join("c.csv");
+    let args = [
+        "curve",
+        "--lambda-e",
+        "1",
+        "--rf-bar",
+        "100",
+        "--h-max",
+        "1e308",
+    ];
+    let (code, stdout, stderr) = tabor(&[&args[..], &["--out", out.to_str().unwrap()]].concat());
+    assert_eq!(code, 1, "{stderr}");
+    assert!(
+        stdout.contains("ended: step limit (5000 steps)"),
+        "{stdout}"
+    );
+    assert!(stderr.contains("short of --h-max = 1e308"), "{stderr}");
+    let rows = std::fs::read_to_string(&out).unwrap().lines().count();
+    assert_eq!(rows, 5002, "header and 5001 points");
+}
