@@ -21,3 +21,4 @@ pub mod reproduce;
 pub mod run;
 pub mod sweep;
 mod sweep_threads;
+pub mod validity;

@@ -2,13 +2,23 @@
 
 use crate::run::{self, Input, JobError, PullOffReport};
 
+/// The pull-off report of `input`, each of its warnings printed as one
+/// stderr line (`warning: largest membrane slope …`).
+fn solve(input: &Input) -> Result<PullOffReport, JobError> {
+    let (report, _) = run::pull_off(input)?;
+    for warning in &report.warnings {
+        eprintln!("warning: {warning}");
+    }
+    Ok(report)
+}
+
 /// Print the pull-off table for `input` (the SI force and displacement
 /// only for SI input, where they are defined) and return the report.
 ///
 /// # Errors
 /// [`JobError`] from the solve.
 pub fn pull_off_table(input: &Input) -> Result<PullOffReport, JobError> {
-    let (report, _) = run::pull_off(input)?;
+    let report = solve(input)?;
     let show = |v: Option<f64>| v.map_or("inf".to_string(), |v| format!("{v:.6}"));
     println!();
     println!("  Tabor parameter lambda     {:>14.6}", report.lambda);
@@ -38,7 +48,7 @@ pub fn pull_off_table(input: &Input) -> Result<PullOffReport, JobError> {
 /// # Errors
 /// [`JobError`] from the solve.
 pub fn pull_off_json(input: &Input) -> Result<(), JobError> {
-    let (report, _) = run::pull_off(input)?;
+    let report = solve(input)?;
     let text = serde_json::to_string(&report).map_err(|e| JobError::Output(e.to_string()))?;
     println!("{text}");
     Ok(())
@@ -52,7 +62,7 @@ pub fn pull_off_line(input: &Input, json: bool) -> Result<(), JobError> {
     if json {
         return pull_off_json(input);
     }
-    let (report, _) = run::pull_off(input)?;
+    let report = solve(input)?;
     println!(
         "F_c = {:.9} +- {:.1e} (lambda = {:.6}, {}), H_c = {:.4}",
         report.f_c, report.f_c_error, report.lambda, report.regime, report.h_c

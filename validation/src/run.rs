@@ -14,6 +14,7 @@ pub use crate::curve::{
 pub use crate::exit::JobError;
 pub use crate::reproduce::job::{reproduce_job, Figure};
 pub use crate::sweep::{sweep_inputs, sweep_job, Swept};
+pub use crate::validity::Validity;
 
 /// The input of a pull-off job: dimensionless, optionally with the SI
 /// quantities it came from.
@@ -142,6 +143,14 @@ pub struct PullOffReport {
     pub pull_off_force_n: Option<f64>,
     /// Displacement at pull-off in m (SI input only).
     pub pull_off_displacement_m: Option<f64>,
+    /// Largest membrane slope |dw/dr| at pull-off, rad (SI input only, see [`Validity`]).
+    pub max_slope: Option<f64>,
+    /// Largest radial strain at pull-off (SI input only).
+    pub max_strain: Option<f64>,
+    /// Contact radius at pull-off over R_s (SI input only).
+    pub contact_over_rs: Option<f64>,
+    /// The approximations the pull-off oversteps, one line each (SI input only).
+    pub warnings: Vec<String>,
     /// Wall time in seconds.
     pub seconds: f64,
 }
@@ -157,7 +166,11 @@ fn finite(v: f64) -> Option<f64> {
 pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), JobError> {
     let started = std::time::Instant::now();
     let d = input.dimensionless;
-    let result = input.problem()?.pull_off(&mut ())?;
+    let problem = input.problem()?;
+    let result = problem.pull_off(&mut ())?;
+    let validity = input
+        .si
+        .map(|si| Validity::of(&problem, &result.solution, &si));
     let (force, disp) = match input.si {
         Some(si) => (
             Some(result.f_c * std::f64::consts::PI * si.gamma * si.rs),
@@ -181,6 +194,10 @@ pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), JobError> {
         branch_steps: result.branch_steps,
         pull_off_force_n: force,
         pull_off_displacement_m: disp,
+        max_slope: validity.map(|v| v.max_slope),
+        max_strain: validity.map(|v| v.max_strain),
+        contact_over_rs: validity.map(|v| v.contact_over_rs),
+        warnings: validity.map_or_else(Vec::new, |v| v.warnings()),
         seconds: started.elapsed().as_secs_f64(),
     };
     Ok((report, result))

@@ -44,10 +44,7 @@ const EQUILIBRIUM_FLOOR: f64 = 1e-5;
 /// Radius of the contact line in `solution`: the contact parameter of the
 /// split geometry, or on the disc the outermost radius where the gap is
 /// at most the contact gap (0 where the sphere touches nowhere).
-pub(crate) fn contact_radius<L: TractionLaw>(
-    problem: &MicroProblem<L>,
-    solution: &Solution,
-) -> f64 {
+pub fn contact_radius<L: TractionLaw>(problem: &MicroProblem<L>, solution: &Solution) -> f64 {
     if problem.geometry() == Geometry::Split {
         return solution.params[param::CONTACT];
     }

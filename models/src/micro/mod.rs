@@ -15,6 +15,7 @@ mod start;
 mod sweep;
 
 pub use bulge::BulgeState;
+pub use checks::contact_radius;
 pub use mesh::{micro_mesh, DEFAULT_SPACING};
 pub use model::{param, Geometry, Micro};
 pub use problem::{
