@@ -9,6 +9,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod config;
+pub mod curve;
 pub mod exit;
 pub mod input;
 pub mod interrupt;
@@ -20,3 +21,4 @@ pub mod reproduce;
 pub mod run;
 pub mod sweep;
 mod sweep_threads;
+pub mod validity;
