@@ -47,7 +47,7 @@ pub struct Dimensionless {
     pub nu: f64,
 }
 
-/// Largest sub-parameter accepted. The box [1e-3, 1e3] is verified point by
+/// Largest λ_E accepted (λ_T and λ_p are open above). The box [1e-3, 1e3] is verified point by
 /// point (README, "Trust"); out to 1e-4 and 1e4 results are still checked,
 /// and λ_E = 1e6 took 33 s to fail: past these bounds F_c is within 1e-4
 /// of its limit (2 or 1) anyway.
@@ -65,13 +65,19 @@ pub fn check_nu(nu: f64) -> Result<f64, ParameterError> {
     check_open("nu", nu, -1.0, 0.5)
 }
 
-fn check_lambda(name: &str, value: f64, allow_infinite: bool) -> Result<f64, ParameterError> {
-    if allow_infinite && value == f64::INFINITY {
-        return Ok(value);
-    }
-    if !(LAMBDA_MIN..=LAMBDA_MAX).contains(&value) {
-        let range = if allow_infinite {
-            format!("[{LAMBDA_MIN:e}, {LAMBDA_MAX:e}] or inf")
+/// λ_E must lie in `[LAMBDA_MIN, LAMBDA_MAX]`; λ_T and λ_p (`open_above`)
+/// only from `LAMBDA_MIN` up, to ∞: a larger one is a weaker pretension or
+/// pressure (a graphene film's 1e-3 N/m gives λ_T = 8.5e4), which only
+/// brings the membrane closer to the one without.
+fn check_lambda(name: &str, value: f64, open_above: bool) -> Result<f64, ParameterError> {
+    let max = if open_above {
+        f64::INFINITY
+    } else {
+        LAMBDA_MAX
+    };
+    if !(LAMBDA_MIN..=max).contains(&value) {
+        let range = if open_above {
+            format!("[{LAMBDA_MIN:e}, inf]")
         } else {
             format!("[{LAMBDA_MIN:e}, {LAMBDA_MAX:e}]")
         };

@@ -85,13 +85,13 @@ fn an_interrupted_sweep_exits_130_and_keeps_its_rows() {
 fn ctrl_c_during_a_curve_exits_130_and_leaves_the_file() {
     let dir = scratch("out-curve-interrupt");
     std::fs::write(dir.join("c.csv"), PRECIOUS).unwrap();
-    // A branch of several seconds (λ_E = 1e5 on 𝓡_f = 20).
+    // A branch of several seconds (λ_E = 1e4 on 𝓡_f = 1e5).
     let args = [
         "curve",
         "--lambda-e",
-        "1e5",
+        "1e4",
         "--rf-bar",
-        "20",
+        "100000",
         "--out",
         "c.csv",
     ];
@@ -193,9 +193,9 @@ fn unwritable_outputs_are_refused_before_solving() {
     let (code, _, err) = tabor(&[
         "curve",
         "--lambda-e",
-        "1e5",
+        "1e4",
         "--rf-bar",
-        "20",
+        "100000",
         "--out",
         "/proc/c.csv",
     ]);

@@ -1,8 +1,10 @@
 //! Sweeps of the pull-off force over one Tabor sub-parameter by warm-started
 //! fold solves: the located pull-off fold of the previous point, with the
 //! new parameter values patched in, starts Newton on the extended system of
-//! the next point (on that point's own mesh); only when that fails is a new
-//! retraction traced. Each point still gets its two-mesh error estimate.
+//! the next point (on that point's own mesh); only when that fails, or its
+//! result fails a check, is a new retraction traced, and a warm result
+//! that moved further than the step explains is confirmed by one. Each
+//! point still gets its two-mesh error estimate and the checks of a pull-off.
 
 use tabor_framework::continuation::fold::LocatedFold;
 use tabor_framework::prelude::*;
@@ -67,7 +69,8 @@ pub fn sweep<L: TractionLaw>(
                 problem.complete(fold, kind, w_c, 0).ok()
             });
         let (pull_off, warm) = match warm {
-            Some(p) => (p, true),
+            Some(p) if !jumped(points.last(), &p, input) => (p, true),
+            Some(p) => confirm_cold(&problem, p),
             None => {
                 pieces = Pieces::default();
                 (problem.pull_off(&mut ())?, false)
@@ -96,9 +99,41 @@ pub fn sweep<L: TractionLaw>(
 /// (the Fig 4a sweep's steps, 10^0.1, stay whole).
 const MAX_PIECE: f64 = 0.287_823_136_624_255_8;
 
-/// Level (the step cut into `2^level` pieces) that keeps every
-/// sub-parameter's change per piece within [`MAX_PIECE`] in `ln`.
-fn pieces_for(from: &Dimensionless, to: &Dimensionless) -> usize {
+/// Relative change of F_c per piece of [`MAX_PIECE`] beyond which a warm
+/// point counts as a jump: the Fig 4a sweep changes by at most 3 % from
+/// point to point (10^0.1 apart), λ_E = 1 → 0.1 in one step by 35 %.
+const JUMP_PER_PIECE: f64 = 0.04;
+
+/// Whether warm `pull` moved further from the point before than the step
+/// explains (F_c by more than [`JUMP_PER_PIECE`] per piece, H_c by more
+/// than ten times that relative to `|H_c| + 1 + λ`).
+fn jumped(last: Option<&SweepPoint>, pull: &PullOff, input: &Dimensionless) -> bool {
+    let Some(last) = last else {
+        return false;
+    };
+    let allowed = JUMP_PER_PIECE * (1.0 + widest_change(&last.input, input) / MAX_PIECE);
+    let before = &last.pull_off;
+    let df = (pull.f_c - before.f_c).abs() / before.f_c.abs().max(1e-3);
+    let dh = (pull.h_c - before.h_c).abs() / (before.h_c.abs() + 1.0 + input.lambda());
+    df > allowed || dh > 10.0 * allowed || pull.kind != before.kind
+}
+
+/// A warm point that jumped, checked against a new retraction: kept if the
+/// two agree within ten times their estimates, else the cold one (`warm =
+/// false`). Where the retraction fails, the warm point stands: it passed
+/// every check of a pull-off.
+fn confirm_cold<L: TractionLaw>(problem: &MicroProblem<L>, warm: PullOff) -> (PullOff, bool) {
+    match problem.pull_off(&mut ()) {
+        Ok(cold) if (cold.f_c - warm.f_c).abs() > 10.0 * (cold.f_c_error + warm.f_c_error) => {
+            (cold, false)
+        }
+        _ => (warm, true),
+    }
+}
+
+/// Largest change of a sub-parameter between two inputs, in `ln`
+/// (infinite where one is infinite and the other not).
+fn widest_change(from: &Dimensionless, to: &Dimensionless) -> f64 {
     let change = |a: f64, b: f64| {
         if a.is_finite() && b.is_finite() {
             (b / a).ln().abs()
@@ -108,14 +143,20 @@ fn pieces_for(from: &Dimensionless, to: &Dimensionless) -> usize {
             f64::INFINITY
         }
     };
-    let widest = [
+    [
         change(from.lambda_e, to.lambda_e),
         change(from.lambda_t, to.lambda_t),
         change(from.lambda_p, to.lambda_p),
         change(from.rf_bar, to.rf_bar),
     ]
     .into_iter()
-    .fold(0.0, f64::max);
+    .fold(0.0, f64::max)
+}
+
+/// Level (the step cut into `2^level` pieces) that keeps every
+/// sub-parameter's change per piece within [`MAX_PIECE`] in `ln`.
+fn pieces_for(from: &Dimensionless, to: &Dimensionless) -> usize {
+    let widest = widest_change(from, to);
     if !widest.is_finite() {
         return MAX_HALVINGS;
     }
