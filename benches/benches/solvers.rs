@@ -27,7 +27,8 @@ fn membrane(n: usize) -> (BvpProblem<Micro<Lj39>>, Vec<f64>) {
     };
     let mesh = Mesh::uniform(0.0, 100.0, n).unwrap();
     let problem = BvpProblem::new(model, Scheme::Collocation, mesh).unwrap();
-    let flat = |_r: f64| vec![0.0, 0.0, 1.0, 0.0];
+    // The flat membrane W = 0: height V = W − Δ = −5 below the sphere.
+    let flat = |_r: f64| vec![-5.0, 0.0, 1.0, 0.0];
     let solution = problem
         .solve(&Guess::Function(&flat), &NewtonOptions::default())
         .unwrap();

@@ -171,14 +171,12 @@ impl Jacobian {
                 *l = l.max(v.abs());
             }
         }
-        let weight: Vec<f64> = u
-            .iter()
-            .enumerate()
-            .map(|(j, v)| {
-                let state_floor = largest.get(j % m).filter(|_| j < (n + 1) * m);
-                v.abs() + floor + state_floor.map_or(0.0, |l| ROUNDOFF_SCALE * l)
-            })
-            .collect();
+        let nodal_floor: Vec<f64> = largest.iter().map(|l| floor + ROUNDOFF_SCALE * l).collect();
+        let mut weight: Vec<f64> = Vec::with_capacity(u.len());
+        for node in u[..(n + 1) * m].chunks_exact(m) {
+            weight.extend(node.iter().zip(&nodal_floor).map(|(v, f)| v.abs() + f));
+        }
+        weight.extend(u[(n + 1) * m..].iter().map(|v| v.abs() + floor));
         let params = &weight[(n + 1) * m..];
         let dot = |row: &[f64], weights: &[f64]| -> f64 {
             row.iter().zip(weights).map(|(a, b)| a.abs() * b).sum()

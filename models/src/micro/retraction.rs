@@ -130,7 +130,7 @@ impl<L: TractionLaw> MicroProblem<L> {
                 // Binding only at small λ, where the branch is gentle: 2 + λ
                 // takes λ_E = 1 to its pull-off in 17 steps instead of 22
                 // (1 + λ/2); larger caps cost corrector iterations instead.
-                max: 2.0 + self.lambda + reach / 50.0,
+                max: (2.0 + self.lambda).max(reach / 50.0),
                 target_iterations: TARGET_ITERATIONS,
                 max_angle: 0.8,
                 max_output_change: 0.3,
