@@ -24,6 +24,7 @@ z0 = "1 nm"           # LJ equilibrium spacing
 t_pre = "0 N/m"       # pretension (optional)
 p = "0 Pa"            # pressure (Pa, kPa, MPa; optional)
 nu = 0.165            # Poisson ratio (optional, graphene)
+# tol = 1e-6          # relative tolerance on F_c (optional; not with [sweep])
 
 # lambda_e = 10.0     # dimensionless input instead of the block above
 # rf_bar = 100.0
@@ -55,6 +56,7 @@ pub struct Config {
     lambda_t: Option<f64>,
     lambda_p: Option<f64>,
     rf_bar: Option<f64>,
+    tol: Option<f64>,
     /// Optional sweep.
     pub sweep: Option<SweepConfig>,
 }
@@ -224,7 +226,14 @@ impl Config {
             p: q(&self.p, "p", PRESSURE)?,
             nu: self.nu,
         };
-        raw.resolve(swept, Naming::Toml)
+        let input = raw.resolve(swept, Naming::Toml)?;
+        match (self.tol, &self.sweep) {
+            (None, _) => Ok(input),
+            (Some(_), Some(_)) => Err(JobError::Input(
+                "tol and [sweep] cannot be combined: sweeps run at the default tolerance".into(),
+            )),
+            (Some(tol), None) => input.with_tolerance("tol", tol),
+        }
     }
 }
 

@@ -151,6 +151,8 @@ pub struct PullOffReport {
     pub contact_over_rs: Option<f64>,
     /// The approximations the pull-off oversteps, one line each (SI input only).
     pub warnings: Vec<String>,
+    /// The relative tolerance on F_c that the estimate met.
+    pub tolerance: f64,
     /// Wall time in seconds.
     pub seconds: f64,
 }
@@ -198,6 +200,7 @@ pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), JobError> {
         max_strain: validity.map(|v| v.max_strain),
         contact_over_rs: validity.map(|v| v.contact_over_rs),
         warnings: validity.map_or_else(Vec::new, |v| v.warnings()),
+        tolerance: input.tolerance,
         seconds: started.elapsed().as_secs_f64(),
     };
     Ok((report, result))

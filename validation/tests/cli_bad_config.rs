@@ -79,6 +79,14 @@ fn configuration_file_corpus() {
         ),
         (dimensionless.replace("100", "0"), "rf_bar = 0"),
         (format!("{dimensionless}lambda_t = 0\n"), "lambda_t = 0"),
+        (
+            format!("{dimensionless}tol = 0.5\n"),
+            "tol = 0.5 is outside [1e-10, 1e-2]",
+        ),
+        (
+            format!("{only_rf}tol = 1e-8\n{e}"),
+            "tol and [sweep] cannot be combined",
+        ),
         (format!("{dimensionless}lambda_p = -1\n"), "lambda_p = -1"),
         (
             format!("{dimensionless}nu = 0.5\n"),
