@@ -100,8 +100,8 @@ pub trait Model {
     fn integrand<D: Scalar>(&self, _x: f64, _y: &[D], _p: &[D], _q: &mut [D]) {}
 
     /// `f` and the integrands at one point, which is how the solver asks for
-    /// them. Override it when they share work (a traction law evaluated for
-    /// both the load and the force integrand); by default it calls
+    /// them. Override it when they share work (a coefficient evaluated once for
+    /// both the right-hand side and an integrand); by default it calls
     /// [`Model::rhs`] and [`Model::integrand`].
     fn rhs_and_integrand<D: Scalar>(&self, x: f64, y: &[D], p: &[D], dy: &mut [D], q: &mut [D]) {
         self.rhs(x, y, p, dy);

@@ -67,7 +67,7 @@ impl BandedLu {
         // The band is wider than the fill of a block-structured matrix
         // (per-node parameter copies, running sums, room for pivoting): the
         // solves need only each column's reach to its last nonzero, half to
-        // two thirds of the band in the membrane models.
+        // two thirds of the band in typical block-structured problems.
         let extents = &mut self.extents;
         extents.clear();
         extents.resize(n, (0, 0));

@@ -143,7 +143,7 @@ impl<L: TractionLaw> MicroProblem<L> {
                     .unwrap_or(f64::NAN),
             });
         };
-        self.complete(coarse.clone(), kind, retraction.w_c, branch.points.len())
+        self.complete(coarse.clone(), kind, branch.points.len())
     }
 
     /// A located pull-off point made a checked result: its value and
@@ -157,15 +157,13 @@ impl<L: TractionLaw> MicroProblem<L> {
         &self,
         coarse: LocatedFold,
         kind: PullOffKind,
-        w_c: f64,
         branch_steps: usize,
     ) -> Result<PullOff, ModelError> {
         let mut level = self.clone();
-        let mut pull = level.finish_pull_off(coarse, kind, w_c, branch_steps)?;
+        let mut pull = level.finish_pull_off(coarse, kind, branch_steps)?;
         for refinement in 0..=MAX_REFINEMENTS {
             checks::check(&level, &pull)?;
-            let relative = pull.f_c_error / pull.f_c.abs().max(TOLERANCE_FLOOR);
-            if relative <= self.tolerance {
+            if relative_error(&pull) <= self.tolerance {
                 return Ok(pull);
             }
             if refinement == MAX_REFINEMENTS {
@@ -173,12 +171,12 @@ impl<L: TractionLaw> MicroProblem<L> {
             }
             let finer = level.with_geometry(level.geometry(), level.spacing / 2.0)?;
             let located = Self::relocate(&finer.problem, kind, &pull.located, &level.newton)?;
-            pull = finer.finish_pull_off(located, kind, finer.bulge_height(), branch_steps)?;
+            pull = finer.finish_pull_off(located, kind, branch_steps)?;
             level = finer;
         }
         Err(ModelError::ToleranceNotMet {
             f_c: pull.f_c,
-            estimate: pull.f_c_error / pull.f_c.abs().max(TOLERANCE_FLOOR),
+            estimate: relative_error(&pull),
             tolerance: self.tolerance,
             mesh_points: pull.mesh_points,
         })
@@ -227,9 +225,10 @@ impl<L: TractionLaw> MicroProblem<L> {
         &self,
         coarse: LocatedFold,
         kind: PullOffKind,
-        w_c: f64,
         branch_steps: usize,
     ) -> Result<PullOff, ModelError> {
+        // The bulge's apex on this problem's mesh (0 without pressure).
+        let w_c = self.bulge_height();
         let mut refined = self.problem.clone();
         refined.mesh = self.problem.mesh.halved();
         // Under a high bulge the two meshes' bulge heights differ by more
@@ -267,4 +266,9 @@ impl<L: TractionLaw> MicroProblem<L> {
             located: coarse,
         })
     }
+}
+
+/// The estimate relative to F_c (to 1e-3 where F_c is smaller).
+fn relative_error(pull: &PullOff) -> f64 {
+    pull.f_c_error / pull.f_c.abs().max(TOLERANCE_FLOOR)
 }

@@ -65,8 +65,7 @@ pub fn sweep<L: TractionLaw>(
                 )
                 .ok()?;
                 pieces.after(deepest);
-                let w_c = problem.bulge_height();
-                problem.complete(fold, kind, w_c, 0).ok()
+                problem.complete(fold, kind, 0).ok()
             });
         let (pull_off, warm) = match warm {
             Some(p) if !jumped(points.last(), &p, input) => (p, true),
