@@ -20,7 +20,6 @@ use tabor_framework::prelude::*;
 use super::model::{param, Geometry};
 use super::problem::MicroProblem;
 use super::pulloff::PullOff;
-use super::split::cut_gap;
 use crate::bradley::{pressurized_pull_off, rigid_pull_off};
 use crate::error::ModelError;
 use crate::traction::TractionLaw;
@@ -51,7 +50,7 @@ pub fn contact_radius<L: TractionLaw>(problem: &MicroProblem<L>, solution: &Solu
     let r = solution.mesh.nodes();
     let m = solution.states;
     let gap = |i: usize| 0.5 * r[i] * r[i] - solution.values[i * m];
-    let target = cut_gap();
+    let target = problem.problem.model().inner.law.contact_gap();
     match (0..r.len()).rev().find(|&i| gap(i) <= target) {
         None => 0.0,
         Some(i) if i + 1 == r.len() => r[i],

@@ -7,7 +7,7 @@ use tabor_framework::prelude::*;
 use super::bulge::{solve_bulge, BulgeState};
 use super::mesh::micro_mesh;
 use super::model::{param, Geometry, Micro};
-use super::split::{cut_gap, outer_stretch, split_mesh};
+use super::split::{outer_stretch, split_mesh};
 use crate::error::{check_non_negative, check_positive, ModelError};
 use crate::tabor::{check_nu, combined_lambda, Dimensionless};
 use crate::traction::TractionLaw;
@@ -163,10 +163,11 @@ impl<L: TractionLaw> MicroProblem<L> {
         }
         .map_err(tabor_framework::error::SetupError::from)?;
         let split = model.geometry == Geometry::Split;
+        let contact_gap = model.law.contact_gap();
         let mut problem = BvpProblem::new(model, scheme, mesh)?;
         let newton = NewtonOptions::default();
         if split {
-            problem.prescribe("contact_gap", cut_gap())?;
+            problem.prescribe("contact_gap", contact_gap)?;
             problem.free("contact")?;
         }
         let mut bulge = bulge;

@@ -8,8 +8,9 @@
 //! everywhere it goes, i.e. `O(λ)` nodes, and each time it crosses a node
 //! the force picks up a spurious wiggle (the warning: hundreds of
 //! false maxima at λ_E = 100 on a uniform grid). Here the contact radius
-//! `a` is an unknown parameter fixed by the gap at the cut, `G(a) = 3^(1/6)`
-//! (the maximum of the LJ 3–9 traction, the paper's contact line of Fig 5),
+//! `a` is an unknown parameter fixed by the gap at the cut, `G(a) = G*`
+//! (the law's [`contact_gap`](crate::traction::TractionLaw::contact_gap), its
+//! traction maximum: `3^(1/6)` for LJ 3–9, the paper's contact line of Fig 5),
 //! and the mesh, graded towards the cut at `ξ = 1`, resolves the layer with
 //! a number of nodes independent of λ. The force is then a smooth function
 //! of Δ: no node is ever crossed.
@@ -28,11 +29,6 @@ use std::ops::{Add, Mul, Sub};
 use tabor_framework::error::MeshError;
 use tabor_framework::mesh::Mesh;
 use tabor_framework::Scalar;
-
-/// Gap at the cut: the LJ 3–9 traction maximum `3^(1/6)`.
-pub fn cut_gap() -> f64 {
-    3f64.powf(1.0 / 6.0)
-}
 
 /// `(R, dR/dξ)` on the inner side.
 #[inline]

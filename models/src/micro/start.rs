@@ -16,7 +16,6 @@ use tabor_framework::observe::OnPoint;
 use tabor_framework::prelude::*;
 
 use super::model::{param, Geometry, Micro};
-use super::split::cut_gap;
 use crate::error::ModelError;
 use crate::traction::TractionLaw;
 
@@ -45,7 +44,7 @@ pub fn solve_from_flat<L: TractionLaw>(
     let sides = model.states() / 4;
     if model.geometry == Geometry::Split {
         // The flat membrane meets the cut gap where Δ + a²/2 = G*.
-        let depth = cut_gap() - values[param::DELTA];
+        let depth = model.law.contact_gap() - values[param::DELTA];
         if depth <= 0.0 {
             return Err(ModelError::NoContact {
                 delta: values[param::DELTA],

@@ -19,6 +19,9 @@ impl TractionLaw for Lj39 {
         let g2 = gap.powi(-2);
         g2 * (4.0 / 3.0) - g2.powi(4) * (1.0 / 3.0)
     }
+    fn contact_gap(&self) -> f64 {
+        3f64.powf(1.0 / 6.0)
+    }
 }
 
 #[cfg(test)]

@@ -42,6 +42,10 @@ impl TractionLaw for LjNm {
         let (n, m) = ((self.n - 1) as f64, (self.m - 1) as f64);
         (gap.powi(1 - self.n) / n - gap.powi(1 - self.m) / m) * self.scale()
     }
+    /// `t' = 0` at `G^{m−n} = m/n`.
+    fn contact_gap(&self) -> f64 {
+        (self.m as f64 / self.n as f64).powf(1.0 / (self.m - self.n) as f64)
+    }
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@
 
 mod lj_3_9;
 mod lj_nm;
+mod maximum;
 mod morse;
 
 pub use lj_3_9::Lj39;
@@ -26,6 +27,22 @@ pub trait TractionLaw: Clone + std::fmt::Debug + Send + Sync {
     fn traction<D: Scalar>(&self, gap: D) -> D;
     /// Potential `U(G) = ∫_G^∞ t dG`.
     fn potential<D: Scalar>(&self, gap: D) -> D;
+    /// Gap `G*` of the traction maximum: where the split geometry cuts the
+    /// membrane and the contact radius is measured. The default finds the
+    /// first sign change of `t'` beyond `G = 1` (bisection on a dual-number
+    /// derivative, to machine precision); override it with a closed form.
+    fn contact_gap(&self) -> f64 {
+        maximum::first_maximum(|g| {
+            let t = self.traction(num_dual::Dual64::from_re(g).derivative());
+            t.eps
+        })
+    }
+    /// Intrinsic range `γ/σ_max` of the law in units of z0: the reciprocal
+    /// of the largest traction `t(G*)`. λ built on z0 alone does not collapse
+    /// results across laws; λ built on this range does.
+    fn intrinsic_range(&self) -> f64 {
+        self.traction(self.contact_gap()).recip()
+    }
 }
 
 #[cfg(test)]
@@ -71,5 +88,45 @@ pub(crate) mod checks {
         }
         let work = sum * h / 3.0;
         assert!((work - 1.0).abs() < 1e-6, "{}: work {work}", law.name());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The closed-form contact gaps equal the default numerical maximum.
+    #[test]
+    fn closed_form_maxima_match_the_numerical_default() {
+        fn numerical<L: TractionLaw>(law: &L) -> f64 {
+            maximum::first_maximum(|g| law.traction(num_dual::Dual64::from_re(g).derivative()).eps)
+        }
+        let laws: [(&str, f64, f64); 4] = [
+            ("lj-3-9", Lj39.contact_gap(), numerical(&Lj39)),
+            (
+                "lj-4-10",
+                LjNm::new(4, 10).unwrap().contact_gap(),
+                numerical(&LjNm::new(4, 10).unwrap()),
+            ),
+            (
+                "morse-0.5",
+                Morse::new(0.5).unwrap().contact_gap(),
+                numerical(&Morse::new(0.5).unwrap()),
+            ),
+            (
+                "morse-3",
+                Morse::new(3.0).unwrap().contact_gap(),
+                numerical(&Morse::new(3.0).unwrap()),
+            ),
+        ];
+        for (name, closed, found) in laws {
+            approx::assert_relative_eq!(closed, found, max_relative = 1e-12);
+            assert!(closed > 1.0, "{name}");
+        }
+        approx::assert_relative_eq!(
+            LjNm::new(4, 10).unwrap().contact_gap(),
+            2.5f64.powf(1.0 / 6.0),
+            max_relative = 1e-15
+        );
     }
 }

@@ -35,6 +35,10 @@ impl TractionLaw for Morse {
         let e = ((gap - 1.0) * (-1.0 / self.range)).exp();
         e * 2.0 - e * e
     }
+    /// `e − e²` is largest at `e = 1/2`: `G = 1 + ρ ln 2`.
+    fn contact_gap(&self) -> f64 {
+        1.0 + self.range * std::f64::consts::LN_2
+    }
 }
 
 #[cfg(test)]

@@ -18,7 +18,6 @@ use std::io::Write;
 use std::path::Path;
 
 use tabor_framework::prelude::Scheme;
-use tabor_models::micro::split::cut_gap;
 use tabor_models::micro::{Geometry, MicroProblem, DEFAULT_SPACING};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::{Lj39, TractionLaw};
@@ -83,7 +82,7 @@ pub fn state(lambda_e: f64) -> Result<State, JobError> {
     // The split geometry's cut is the contact line; on the disc, interpolate.
     let contact = match problem.geometry() {
         Geometry::Split => pull.solution.parameter("contact").unwrap_or(f64::NAN),
-        Geometry::Disc => crossing(&profile, cut_gap()),
+        Geometry::Disc => crossing(&profile, Lj39.contact_gap()),
     };
     Ok(State {
         lambda_e,
@@ -280,13 +279,13 @@ pub fn write(dir: &Path, states: &[State]) -> Result<(), JobError> {
             "fig5b_gap.svg",
             "Fig 5b: gap near the centre (contact line at g = 3^(1/6) z0)",
             "g (nm)",
-            vec![(cut_gap(), "g = 3^(1/6) z0")],
+            vec![(Lj39.contact_gap(), "g = 3^(1/6) z0")],
         ),
         (
             "fig5c_potential.svg",
             "Fig 5c: U_LJ / gamma",
             "U_LJ / gamma",
-            vec![(Lj39.potential(cut_gap()), "contact line 0.8475")],
+            vec![(Lj39.potential(Lj39.contact_gap()), "contact line 0.8475")],
         ),
     ];
     for ((name, title, y, levels), series) in specs.into_iter().zip(&panels) {
