@@ -12,10 +12,12 @@ mod lj_3_9;
 mod lj_nm;
 mod maximum;
 mod morse;
+mod spec;
 
 pub use lj_3_9::Lj39;
 pub use lj_nm::LjNm;
 pub use morse::Morse;
+pub use spec::{AnyLaw, LawSpec, LawSpecError, LAW_SPELLINGS};
 
 use tabor_framework::Scalar;
 
