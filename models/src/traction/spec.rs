@@ -10,9 +10,10 @@ use super::{Lj39, LjNm, Morse, TractionLaw};
 use crate::error::ParameterError;
 
 /// The laws that can be chosen by name, with their parameters.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub enum LawSpec {
     /// `lj-3-9`: Lennard-Jones 3–9, eq. (2.3) (the default).
+    #[default]
     Lj39,
     /// `lj:N,M`: Lennard-Jones N–M.
     LjNm {
@@ -26,12 +27,6 @@ pub enum LawSpec {
         /// Range ρ.
         range: f64,
     },
-}
-
-impl Default for LawSpec {
-    fn default() -> Self {
-        Self::Lj39
-    }
 }
 
 /// The accepted spellings, for error messages.
