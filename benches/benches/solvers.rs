@@ -12,19 +12,22 @@ use tabor_framework::linalg::{LinearAlgebra, LinearSolver};
 use tabor_framework::newton::{self, NewtonOptions, NonlinearSystem};
 use tabor_framework::prelude::*;
 use tabor_framework::testing::{at_zero, Bratu};
-use tabor_models::micro::{param, Geometry, Micro};
+use tabor_models::micro::{Geometry, Micro, MicroParameters};
+use tabor_models::structure::Membrane;
 use tabor_models::traction::Lj39;
 
 /// The two-field membrane (W, Ψ as W, W', N, N' plus the force integral) at
 /// λ_E = 1 on a uniform mesh of `n` intervals, and a converged state.
 fn membrane(n: usize) -> (BvpProblem<Micro<Lj39>>, Vec<f64>) {
-    let model = Micro {
-        law: Lj39,
-        rf: 100.0,
-        start: [1.0, 0.0, 0.0, 5.0, 0.165, 1.0, 1.0, 0.0],
-        geometry: Geometry::Disc,
-        outer_stretch: 0.0,
+    let start = MicroParameters {
+        adhesion: 1.0,
+        delta: 5.0,
+        nu: 0.165,
+        compatibility: 1.0,
+        homotopy: 1.0,
+        ..Default::default()
     };
+    let model = Micro::new(Lj39, Membrane, 100.0, start, Geometry::Disc, 0.0);
     let mesh = Mesh::uniform(0.0, 100.0, n).unwrap();
     let problem = BvpProblem::new(model, Scheme::Collocation, mesh).unwrap();
     // The flat membrane W = 0: height V = W − Δ = −5 below the sphere.
@@ -32,7 +35,6 @@ fn membrane(n: usize) -> (BvpProblem<Micro<Lj39>>, Vec<f64>) {
     let solution = problem
         .solve(&Guess::Function(&flat), &NewtonOptions::default())
         .unwrap();
-    let _ = param::DELTA;
     (problem, solution.values)
 }
 

@@ -8,7 +8,8 @@
 //!   traction law (§4, Appendix B), with its pull-off force;
 //! * [`bradley`]: the rigid Bradley limit and the pressurized Bradley model;
 //! * [`tabor`]: the generalized Tabor parameter λ and its sub-parameters;
-//! * [`traction`]: traction–separation laws, one file each.
+//! * [`traction`]: traction–separation laws, one file each;
+//! * [`structure`]: what a membrane (or a plate) contributes to [`micro`].
 //!
 //! No model writes a Jacobian: the framework differentiates them with dual numbers.
 #![warn(missing_docs)]
@@ -21,5 +22,6 @@ pub mod error;
 pub mod hencky;
 pub mod jkr;
 pub mod micro;
+pub mod structure;
 pub mod tabor;
 pub mod traction;

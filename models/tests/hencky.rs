@@ -6,7 +6,8 @@
 
 use tabor_framework::prelude::*;
 use tabor_models::hencky::Hencky;
-use tabor_models::micro::{solve_from_flat, Geometry, Micro};
+use tabor_models::micro::{solve_from_flat, Geometry, Micro, MicroParameters};
+use tabor_models::structure::Membrane;
 use tabor_models::traction::Lj39;
 
 const HENCKY_RTOL: f64 = 1e-8;
@@ -15,13 +16,15 @@ const FAR: f64 = 1e6;
 
 fn bulge(nu: f64, pressure: f64, pretension: f64, intervals: usize) -> f64 {
     let rf = 100.0;
-    let model = Micro {
-        law: Lj39,
-        rf,
-        start: [0.0, pretension, pressure, FAR, nu, 1.0, 0.0, 0.0],
-        geometry: Geometry::Disc,
-        outer_stretch: 0.0,
+    let start = MicroParameters {
+        pretension,
+        pressure,
+        delta: FAR,
+        nu,
+        compatibility: 1.0,
+        ..Default::default()
     };
+    let model = Micro::new(Lj39, Membrane, rf, start, Geometry::Disc, 0.0);
     let mesh = Mesh::uniform(0.0, rf, intervals).unwrap();
     let mut problem = BvpProblem::new(model, Scheme::Collocation, mesh).unwrap();
     solve_from_flat(&mut problem, &NewtonOptions::default())

@@ -5,9 +5,7 @@
 use tabor_framework::continuation::fold::relocate_extremum;
 use tabor_framework::prelude::*;
 use tabor_framework::testing::check_jacobian;
-use tabor_models::micro::{
-    param, Geometry, MicroProblem, PullOff, FULL_SPLIT_LAMBDA, SPLIT_LAMBDA,
-};
+use tabor_models::micro::{Geometry, MicroProblem, PullOff, FULL_SPLIT_LAMBDA, SPLIT_LAMBDA};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::{Lj39, Morse};
 
@@ -160,7 +158,6 @@ fn jacobian_matches_finite_differences_for_every_law() {
     assert!(err < 1e-6, "{err:e}");
     let err = jacobian_error(Morse::new(0.7).unwrap(), 0.05, 1.0, state, &[1.3]);
     assert!(err < 1e-6, "{err:e}");
-    let _ = param::DELTA;
 }
 
 #[test]
@@ -306,7 +303,7 @@ fn refined_force_maximum_at_the_base_delta_matches_the_refined_fold() {
             &problem.newton,
         )
         .unwrap();
-        let gap = fold.solution.outputs[0] - pull_off.f_c;
+        let gap = fold.solution.output("force").unwrap() - pull_off.f_c;
         eprintln!(
             "lambda_E = {lambda_e}: refined fold above by {gap:e}, estimate {:e}",
             pull_off.f_c_error

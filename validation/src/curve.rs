@@ -132,7 +132,7 @@ pub fn curve(input: &Input, h_max: Option<f64>) -> Result<Curve, JobError> {
         Flow::Continue
     });
     let retraction = problem.retraction(delta_max, false, &mut keep)?;
-    let branch = retraction.branch;
+    let (branch, force) = (retraction.branch, retraction.force);
     let as_point = |delta: f64, f: f64, stable: Option<bool>| CurvePoint {
         h: delta - 1.0 - w_c,
         f,
@@ -141,7 +141,7 @@ pub fn curve(input: &Input, h_max: Option<f64>) -> Result<Curve, JobError> {
     let mut points: Vec<CurvePoint> = branch
         .points
         .iter()
-        .map(|p| as_point(p.parameter, p.outputs[0], p.stable))
+        .map(|p| as_point(p.parameter, p.outputs[force], p.stable))
         .collect();
     let steps = branch.points.len().saturating_sub(1);
     let ended = match branch.stop {

@@ -157,15 +157,15 @@ fn fig4c_retraction_curve_lambda_e_100() {
     let table = Table::read("fig4c_micro_FH_retract_lambdaE_100_Rf_100.csv").unwrap();
     let (h, f) = (table.column("H").unwrap(), table.column("F").unwrap());
     let peak = (1..h.len()).find(|&k| f[k] < f[k - 1]).unwrap();
-    let branch = problem(100.0, 100.0)
+    let retraction = problem(100.0, 100.0)
         .retraction(None, true, &mut ())
-        .unwrap()
-        .branch;
-    let ours: Vec<(f64, f64)> = branch
+        .unwrap();
+    let ours: Vec<(f64, f64)> = retraction
+        .branch
         .points
         .iter()
         .take_while(|p| p.tangent_parameter > 0.0)
-        .map(|p| (p.parameter - 1.0, p.outputs[0]))
+        .map(|p| (p.parameter - 1.0, p.outputs[retraction.force]))
         .collect();
     let mut worst: f64 = 0.0;
     for k in 0..peak {

@@ -23,12 +23,13 @@ fn micro(lambda_e: f64) -> (f64, Vec<(f64, f64)>) {
     };
     let problem = MicroProblem::rescaled(Lj39, &d, 0.05, Scheme::Collocation).unwrap();
     let fc = problem.pull_off(&mut ()).unwrap().f_c;
-    let branch = problem.retraction(None, true, &mut ()).unwrap().branch;
+    let retraction = problem.retraction(None, true, &mut ()).unwrap();
+    let (branch, force) = (retraction.branch, retraction.force);
     let curve = branch
         .points
         .iter()
         .take_while(|p| p.tangent_parameter > 0.0)
-        .map(|p| ((p.parameter - 1.0) / lambda_e, p.outputs[0]))
+        .map(|p| ((p.parameter - 1.0) / lambda_e, p.outputs[force]))
         .collect();
     (fc, curve)
 }

@@ -6,10 +6,12 @@
 use tabor_framework::prelude::*;
 
 use super::mesh::{micro_mesh, DEFAULT_SPACING};
-use super::model::{param, Geometry, Micro};
+use super::model::{Geometry, Micro};
+use super::parameters::{index, MicroParameters};
 use super::start::solve_from_flat;
 use crate::bradley::Bulge;
 use crate::error::ModelError;
+use crate::structure::{Field, Structure};
 use crate::traction::TractionLaw;
 
 /// The bulge of a pressurised membrane, as the micro problem keeps it.
@@ -33,9 +35,9 @@ impl BulgeState {
     ///
     /// # Errors
     /// [`ModelError`] if the solve fails.
-    pub fn apex_on<L: TractionLaw>(
+    pub fn apex_on<L: TractionLaw, S: Structure>(
         &self,
-        problem: &BvpProblem<Micro<L>>,
+        problem: &BvpProblem<Micro<L, S>>,
         newton: &NewtonOptions,
     ) -> Result<f64, ModelError> {
         let mut bulge = problem.clone();
@@ -57,12 +59,12 @@ impl BulgeState {
 ///
 /// # Errors
 /// [`ModelError`] if a solve fails.
-pub(crate) fn solve_bulge<L: TractionLaw>(
-    model: &Micro<L>,
+pub(crate) fn solve_bulge<L: TractionLaw, S: Structure>(
+    model: &Micro<L, S>,
     lambda: f64,
     newton: &NewtonOptions,
 ) -> Result<Option<BulgeState>, ModelError> {
-    let pressure = model.start[param::PRESSURE];
+    let pressure = model.start.pressure;
     if pressure == 0.0 {
         return Ok(None);
     }
@@ -70,7 +72,7 @@ pub(crate) fn solve_bulge<L: TractionLaw>(
     disc.geometry = Geometry::Disc;
     let mesh = micro_mesh(disc.rf, lambda, DEFAULT_SPACING, 0.0)
         .map_err(tabor_framework::error::SetupError::from)?;
-    let estimate = (pressure * disc.rf.powi(4) / disc.start[param::COMPATIBILITY]).cbrt();
+    let estimate = (pressure * disc.rf.powi(4) / disc.start.compatibility).cbrt();
     let mut problem = BvpProblem::new(disc, Scheme::Collocation, mesh)?;
     problem.set("adhesion", 0.0)?;
     let far = 2.0 * estimate + 1e3;
@@ -89,14 +91,13 @@ pub(crate) fn solve_bulge<L: TractionLaw>(
     let coarse = problem.solve(&Guess::Values(&shifted), newton)?;
     // Again on a mesh as fine at the apex as the pull-off's, so that the
     // shape the pressurized Bradley value integrates is resolved there.
-    let curvature = pressure / (2.0 * coarse.values[2]);
+    let curvature = apex_curvature(&problem.model().inner, &coarse);
     problem.mesh = micro_mesh(problem.model().inner.rf, lambda, DEFAULT_SPACING, curvature)
         .map_err(tabor_framework::error::SetupError::from)?;
     let solution = problem.solve(&Guess::Solution(&coarse), newton)?;
     let apex = solution.output("w_center").unwrap_or(f64::NAN);
     let at =
         |j: usize| -> Vec<f64> { solution.values.iter().skip(j).step_by(m).copied().collect() };
-    let tension_at_centre = solution.values[2];
     let height = at(0);
     let slope = at(1);
     Ok(Some(BulgeState {
@@ -107,7 +108,24 @@ pub(crate) fn solve_bulge<L: TractionLaw>(
             reference,
         },
         apex,
-        curvature: pressure / (2.0 * tension_at_centre),
+        curvature: apex_curvature(&problem.model().inner, &solution),
         solution,
     }))
+}
+
+/// Apex curvature `−W''(0)` of the bulge `solution` (adhesion off): the
+/// structure's centre limit under the pressure alone.
+fn apex_curvature<L: TractionLaw, S: Structure>(model: &Micro<L, S>, solution: &Solution) -> f64 {
+    let s = model.structure.states();
+    let centre = &solution.values[..s];
+    let params = MicroParameters::of(solution);
+    let field = Field {
+        compatibility: params.compatibility,
+        own: &solution.params[index::SHARED..],
+    };
+    let mut dy = vec![0.0; s];
+    model
+        .structure
+        .rhs(0.0, true, centre, params.pressure, &field, &mut dy);
+    -dy[1]
 }

@@ -11,17 +11,20 @@
 //! * the contact radius at pull-off inside `0.95 𝓡_f`: beyond it the
 //!   sphere covers the membrane, outside the model (a free annulus between
 //!   contact line and clamp, no adhesion to the substrate);
-//! * global vertical equilibrium, `−𝓡_f N W'(𝓡_f) = a 𝓕/2 + p 𝓡_f²/2` (the
-//!   membrane equation integrated over the disc): exact in the continuum,
-//!   met to the discretisation error.
+//! * global vertical equilibrium: the clamp's vertical load
+//!   ([`Structure::clamp_load`], `−𝓡_f N W'(𝓡_f)` for the membrane) equals
+//!   `a 𝓕/2 + p 𝓡_f²/2` (the field equation integrated over the disc):
+//!   exact in the continuum, met to the discretisation error.
 
 use tabor_framework::prelude::*;
 
-use super::model::{param, Geometry};
+use super::model::Geometry;
+use super::parameters::MicroParameters;
 use super::problem::MicroProblem;
 use super::pulloff::PullOff;
 use crate::bradley::{pressurized_pull_off, rigid_pull_off};
 use crate::error::ModelError;
+use crate::structure::Structure;
 use crate::traction::TractionLaw;
 
 /// Largest contact radius, as a fraction of 𝓡_f, where the model holds.
@@ -43,9 +46,12 @@ const EQUILIBRIUM_FLOOR: f64 = 1e-5;
 /// Radius of the contact line in `solution`: the contact parameter of the
 /// split geometry, or on the disc the outermost radius where the gap is
 /// at most the contact gap (0 where the sphere touches nowhere).
-pub fn contact_radius<L: TractionLaw>(problem: &MicroProblem<L>, solution: &Solution) -> f64 {
+pub fn contact_radius<L: TractionLaw, S: Structure>(
+    problem: &MicroProblem<L, S>,
+    solution: &Solution,
+) -> f64 {
     if problem.geometry() == Geometry::Split {
-        return solution.params[param::CONTACT];
+        return MicroParameters::of(solution).contact;
     }
     let r = solution.mesh.nodes();
     let m = solution.states;
@@ -61,24 +67,18 @@ pub fn contact_radius<L: TractionLaw>(problem: &MicroProblem<L>, solution: &Solu
     }
 }
 
-/// Relative violation of vertical equilibrium by `solution`.
-pub(crate) fn equilibrium_residual<L: TractionLaw>(
-    problem: &MicroProblem<L>,
+/// Relative violation of vertical equilibrium by `solution`: the load the
+/// clamp carries against the traction and pressure applied.
+pub(crate) fn equilibrium_residual<L: TractionLaw, S: Structure>(
+    problem: &MicroProblem<L, S>,
     solution: &Solution,
 ) -> f64 {
-    let rf = problem.problem.model().inner.rf;
-    let m = solution.states;
-    let nodes = solution.mesh.nodes().len();
-    let edge = match problem.geometry() {
-        Geometry::Disc => &solution.values[(nodes - 1) * m..nodes * m],
-        Geometry::Split => &solution.values[4..8],
-    };
-    let (slope, tension) = (edge[1], edge[2]);
-    let p = &solution.params;
+    let model = &problem.problem.model().inner;
+    let rf = model.rf;
+    let p = MicroParameters::of(solution);
     let force = solution.output("force").unwrap_or(f64::NAN);
-    let load = p[param::ADHESION] * force / 2.0 + p[param::PRESSURE] * rf * rf / 2.0;
-    let carried = -rf * tension * slope;
-    (carried - load).abs() / load.abs().max(f64::MIN_POSITIVE)
+    let load = p.adhesion * force / 2.0 + p.pressure * rf * rf / 2.0;
+    (model.clamp_load(solution) - load).abs() / load.abs().max(f64::MIN_POSITIVE)
 }
 
 /// Check `pull` against everything that must hold for it (module docs).
@@ -86,8 +86,8 @@ pub(crate) fn equilibrium_residual<L: TractionLaw>(
 /// # Errors
 /// [`ModelError::ContactAtEdge`] where the model stops holding,
 /// [`ModelError::Unverified`] naming the check that failed and its numbers.
-pub(crate) fn check<L: TractionLaw>(
-    problem: &MicroProblem<L>,
+pub(crate) fn check<L: TractionLaw, S: Structure>(
+    problem: &MicroProblem<L, S>,
     pull: &PullOff,
 ) -> Result<(), ModelError> {
     let (f, e) = (pull.f_c, pull.f_c_error);

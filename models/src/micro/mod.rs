@@ -1,15 +1,17 @@
-//! The microscopic (Greenwood-type) membrane adhesion model: the clamped
-//! Föppl membrane under a traction law, its first solution, the retraction
-//! branch and the pull-off force.
+//! The microscopic (Greenwood-type) adhesion model: a clamped structure
+//! ([`crate::structure`], the Föppl membrane by default) under a traction
+//! law, its first solution, the retraction branch, the pull-off force and
+//! sweeps of it. Everything here works for any structure.
 
 mod bulge;
 mod checks;
-mod equations;
 mod mesh;
 mod model;
+mod parameters;
 mod problem;
 mod pulloff;
 mod retraction;
+mod side;
 pub mod split;
 mod start;
 mod sweep;
@@ -17,11 +19,12 @@ mod sweep;
 pub use bulge::BulgeState;
 pub use checks::contact_radius;
 pub use mesh::{micro_mesh, DEFAULT_SPACING};
-pub use model::{param, Geometry, Micro};
+pub use model::{Geometry, Micro};
+pub use parameters::MicroParameters;
 pub use problem::{
     MicroProblem, DEFAULT_TOLERANCE, FULL_SPLIT_LAMBDA, MAX_REFINEMENTS, SPLIT_LAMBDA, START_OFFSET,
 };
 pub use pulloff::{PullOff, PullOffKind};
 pub use retraction::Retraction;
 pub use start::solve_from_flat;
-pub use sweep::{sweep, SweepPoint};
+pub use sweep::{sweep, sweep_with, SweepPoint};

@@ -6,9 +6,11 @@ use tabor_framework::prelude::*;
 
 use super::bulge::{solve_bulge, BulgeState};
 use super::mesh::micro_mesh;
-use super::model::{param, Geometry, Micro};
+use super::model::{Geometry, Micro};
+use super::parameters::MicroParameters;
 use super::split::{outer_stretch, split_mesh};
 use crate::error::{check_non_negative, check_positive, ModelError};
+use crate::structure::{Membrane, Structure};
 use crate::tabor::{check_nu, combined_lambda, Dimensionless};
 use crate::traction::TractionLaw;
 
@@ -33,9 +35,9 @@ pub const FULL_SPLIT_LAMBDA: f64 = 10.0;
 
 /// A micro-model problem ready for retraction runs.
 #[derive(Clone, Debug)]
-pub struct MicroProblem<L: TractionLaw> {
-    /// The BVP (parameters as in [`param`]).
-    pub problem: BvpProblem<Micro<L>>,
+pub struct MicroProblem<L: TractionLaw, S: Structure = Membrane> {
+    /// The BVP (parameters as in [`MicroParameters`]).
+    pub problem: BvpProblem<Micro<L, S>>,
     /// The combined Tabor parameter λ (4.18).
     pub lambda: f64,
     /// Newton options for every solve.
@@ -56,7 +58,7 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 pub const MAX_REFINEMENTS: usize = 3;
 
 impl<L: TractionLaw> MicroProblem<L> {
-    /// The rescaled problem of Appendix B from dimensionless inputs.
+    /// The rescaled problem of Appendix B for the membrane.
     ///
     /// # Errors
     /// [`ModelError::Parameter`] for inputs out of range.
@@ -66,14 +68,11 @@ impl<L: TractionLaw> MicroProblem<L> {
         spacing: f64,
         scheme: Scheme,
     ) -> Result<Self, ModelError> {
-        d.validate()?;
-        check_positive("spacing", spacing)?;
-        let l2 = d.lambda_e * d.lambda_e;
-        let start = [l2, d.t_psi(), d.p_psi(), START_OFFSET, d.nu, 1.0, 0.0];
-        Self::build(law, d.rf_bar, start, d.lambda(), spacing, scheme)
+        Self::rescaled_with(law, Membrane, d, spacing, scheme)
     }
 
-    /// The five-parameter problem (4.7)–(4.13): Γ, 𝓡_s, 𝓡_f, P, 𝒯_pre.
+    /// The five-parameter problem (4.7)–(4.13) for the membrane: Γ, 𝓡_s,
+    /// 𝓡_f, P, 𝒯_pre.
     ///
     /// # Errors
     /// [`ModelError::Parameter`] for inputs out of range.
@@ -99,34 +98,56 @@ impl<L: TractionLaw> MicroProblem<L> {
         let lambda_e = gamma.sqrt() * rs2;
         let lambda_t = gamma * rs2 / t_pre;
         let lambda_p = gamma * rs_bar.powf(8.0 / 3.0) / (pressure * rf_bar).powf(2.0 / 3.0);
-        let start = [
-            gamma * rs2,
-            t_pre,
+        let start = MicroParameters {
+            adhesion: gamma * rs2,
+            pretension: t_pre,
             pressure,
-            START_OFFSET,
+            delta: START_OFFSET,
             nu,
-            1.0 / rs2,
-            0.0,
-        ];
-        Self::build(
-            law,
-            rf_bar,
-            start,
-            combined_lambda(lambda_e, lambda_t, lambda_p),
-            spacing,
-            scheme,
-        )
+            compatibility: 1.0 / rs2,
+            ..Default::default()
+        };
+        let lambda = combined_lambda(lambda_e, lambda_t, lambda_p);
+        Self::build(law, Membrane, rf_bar, start, lambda, spacing, scheme)
+    }
+}
+
+impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
+    /// The rescaled problem of Appendix B for `structure`.
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for inputs out of range.
+    pub fn rescaled_with(
+        law: L,
+        structure: S,
+        d: &Dimensionless,
+        spacing: f64,
+        scheme: Scheme,
+    ) -> Result<Self, ModelError> {
+        d.validate()?;
+        check_positive("spacing", spacing)?;
+        let start = MicroParameters {
+            adhesion: d.lambda_e * d.lambda_e,
+            pretension: d.t_psi(),
+            pressure: d.p_psi(),
+            delta: START_OFFSET,
+            nu: d.nu,
+            compatibility: 1.0,
+            ..Default::default()
+        };
+        Self::build(law, structure, d.rf_bar, start, d.lambda(), spacing, scheme)
     }
 
     fn build(
         law: L,
+        structure: S,
         rf: f64,
-        start: [f64; 7],
+        start: MicroParameters,
         lambda: f64,
         spacing: f64,
         scheme: Scheme,
     ) -> Result<Self, ModelError> {
-        let split_from = if start[param::PRESSURE] == 0.0 {
+        let split_from = if start.pressure == 0.0 {
             SPLIT_LAMBDA
         } else {
             FULL_SPLIT_LAMBDA
@@ -136,21 +157,20 @@ impl<L: TractionLaw> MicroProblem<L> {
         } else {
             Geometry::Disc
         };
-        let mut all = [0.0; 8];
-        all[..7].copy_from_slice(&start);
-        let model = Micro {
+        let model = Micro::new(
             law,
+            structure,
             rf,
-            start: all,
+            start,
             geometry,
-            outer_stretch: outer_stretch(rf, lambda),
-        };
+            outer_stretch(rf, lambda),
+        );
         let bulge = solve_bulge(&model, lambda, &NewtonOptions::default())?;
         Self::assemble(model, lambda, spacing, scheme, bulge)
     }
 
     fn assemble(
-        model: Micro<L>,
+        model: Micro<L, S>,
         lambda: f64,
         spacing: f64,
         scheme: Scheme,
@@ -192,11 +212,13 @@ impl<L: TractionLaw> MicroProblem<L> {
     /// [`ModelError::Parameter`] for a bad spacing.
     pub fn with_geometry(&self, geometry: Geometry, spacing: f64) -> Result<Self, ModelError> {
         check_positive("spacing", spacing)?;
-        let mut model = self.problem.model().inner.clone();
+        let mut model = self
+            .problem
+            .model()
+            .inner
+            .clone()
+            .starting_at(self.problem.parameter_values());
         model.geometry = geometry;
-        model
-            .start
-            .copy_from_slice(&self.problem.parameter_values()[..8]);
         let mut moved = Self::assemble(
             model,
             self.lambda,
@@ -226,6 +248,22 @@ impl<L: TractionLaw> MicroProblem<L> {
     /// off); 0 without pressure.
     pub fn bulge_height(&self) -> f64 {
         self.bulge.as_ref().map_or(0.0, |b| b.apex)
+    }
+
+    /// Position of output `name` among the model's outputs (and so in
+    /// every branch point and solution of it).
+    ///
+    /// # Errors
+    /// [`ModelError::Setup`] naming the outputs there are.
+    pub fn output_index(&self, name: &str) -> Result<usize, ModelError> {
+        let names = self.problem.model().outputs();
+        names.iter().position(|n| n == name).ok_or_else(|| {
+            tabor_framework::error::SetupError::UnknownOutput {
+                name: name.to_string(),
+                known: names.join(", "),
+            }
+            .into()
+        })
     }
 
     /// The layout in use.

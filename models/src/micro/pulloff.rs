@@ -17,9 +17,11 @@ use tabor_framework::continuation::{Direction, Location};
 use tabor_framework::prelude::*;
 
 use super::checks::{self, MAX_CONTACT};
-use super::model::{param, Geometry, Micro};
+use super::model::{Geometry, Micro};
+use super::parameters::MicroParameters;
 use super::problem::{MicroProblem, MAX_REFINEMENTS};
 use crate::error::ModelError;
+use crate::structure::Structure;
 use crate::traction::TractionLaw;
 
 /// Factor on the Richardson estimate `|F_h − F_{h/2}|/(2^p − 1)`: asymptotically
@@ -72,7 +74,7 @@ pub struct PullOff {
     pub located: LocatedFold,
 }
 
-impl<L: TractionLaw> MicroProblem<L> {
+impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
     /// The pull-off force with its two-mesh error estimate: the largest
     /// force on the attached stable segment, either a located force maximum
     /// inside it or the force at the jump-out fold that ends it.
@@ -83,6 +85,8 @@ impl<L: TractionLaw> MicroProblem<L> {
     pub fn pull_off<O: Observer>(&self, observer: &mut O) -> Result<PullOff, ModelError> {
         let retraction = self.retraction(None, true, observer)?;
         let branch = &retraction.branch;
+        let force = retraction.force;
+        let contact_index = branch.free_names.iter().position(|n| n == "contact");
         // The jump-out fold borders the attached segment: stable before it
         // when retracting, stable after it when approaching from far.
         let jump_out_before = retraction.direction == Direction::Increasing;
@@ -104,33 +108,33 @@ impl<L: TractionLaw> MicroProblem<L> {
                 };
                 Some((kind, s.located.as_deref()?))
             })
-            .max_by(|a, b| a.1.solution.outputs[0].total_cmp(&b.1.solution.outputs[0]));
+            .max_by(|a, b| a.1.solution.outputs[force].total_cmp(&b.1.solution.outputs[force]));
         // Retracting, the attached segment starts at the first point: a
         // larger force there means the maximum lies at or before the start.
-        let start_force = branch.points.first().map(|p| p.outputs[0]);
+        let start_force = branch.points.first().map(|p| p.outputs[force]);
         let best = best.filter(|(_, located)| {
             retraction.direction != Direction::Increasing
-                || start_force.is_none_or(|f| located.solution.outputs[0] >= f)
+                || start_force.is_none_or(|f| located.solution.outputs[force] >= f)
         });
         let Some((kind, coarse)) = best else {
             let rf = self.problem.model().inner.rf;
             let contact = branch
                 .points
                 .iter()
-                .filter_map(|p| p.free.first().copied())
+                .filter_map(|p| Some(p.free[contact_index?]))
                 .fold(0.0, f64::max);
             if self.geometry() == Geometry::Split && contact >= MAX_CONTACT * rf {
                 return Err(ModelError::ContactAtEdge { contact, rf });
             }
-            let falls = |w: &[BranchPoint]| w[1].outputs[0] < w[0].outputs[0];
+            let falls = |w: &[BranchPoint]| w[1].outputs[force] < w[0].outputs[force];
             if let Some(first) = branch.points.first() {
                 if retraction.direction == Direction::Increasing
                     && branch.points.windows(2).take(3).all(falls)
                 {
                     return Err(ModelError::PeakBeforeStart {
                         delta_start: first.parameter,
-                        force: first.outputs[0],
-                        contact: first.free.first().copied().unwrap_or(0.0),
+                        force: first.outputs[force],
+                        contact: contact_index.map_or(0.0, |i| first.free[i]),
                         rf,
                     });
                 }
@@ -188,7 +192,7 @@ impl<L: TractionLaw> MicroProblem<L> {
     /// # Errors
     /// [`SolveError`](tabor_framework::error::SolveError) if the extended Newton fails.
     pub(crate) fn relocate(
-        problem: &BvpProblem<Micro<L>>,
+        problem: &BvpProblem<Micro<L, S>>,
         kind: PullOffKind,
         located: &LocatedFold,
         newton: &NewtonOptions,
@@ -202,7 +206,12 @@ impl<L: TractionLaw> MicroProblem<L> {
                 problem.mesh.clone(),
                 newton,
             ),
-            PullOffKind::JumpOut => relocate(problem, param::DELTA, located, newton),
+            PullOffKind::JumpOut => {
+                let delta = problem
+                    .index("delta")
+                    .map_err(tabor_framework::error::SolveError::from)?;
+                relocate(problem, delta, located, newton)
+            }
         }
     }
 
@@ -244,13 +253,14 @@ impl<L: TractionLaw> MicroProblem<L> {
         } else {
             Self::relocate(&refined, kind, &coarse, &self.newton)?.solution
         };
-        let (f_coarse, f_fine) = (coarse.solution.outputs[0], fine.outputs[0]);
+        let force = |s: &Solution| s.output("force").unwrap_or(f64::NAN);
+        let (f_coarse, f_fine) = (force(&coarse.solution), force(&fine));
         let order = self.problem.scheme.order() as i32;
         // Δ_c and so H_c from the mesh W_c came from: under a bulge the base.
         let delta_c = if stationary || self.bulge.is_none() {
-            fine.params[param::DELTA]
+            MicroParameters::of(&fine).delta
         } else {
-            coarse.solution.params[param::DELTA]
+            MicroParameters::of(&coarse.solution).delta
         };
         Ok(PullOff {
             kind,

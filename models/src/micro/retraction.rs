@@ -7,10 +7,12 @@
 use tabor_framework::continuation::{Bounds, ContinuationError, Direction, StepControl};
 use tabor_framework::prelude::*;
 
-use super::model::{param, Geometry};
+use super::model::Geometry;
+use super::parameters::MicroParameters;
 use super::problem::{MicroProblem, START_OFFSET};
 use super::start::solve_from_flat;
 use crate::error::ModelError;
+use crate::structure::Structure;
 use crate::traction::TractionLaw;
 
 /// Corrector iterations per retraction step aimed at (chord iterations are
@@ -25,6 +27,8 @@ const MIN_CONTACT: f64 = 0.05;
 pub struct Retraction {
     /// The branch in `delta`; outputs as in [`Micro`].
     pub branch: Branch,
+    /// Position of the force `𝓕` among the outputs of the branch's points.
+    pub force: usize,
     /// Apex height of the pressure-only bulge (0 without pressure); `H = Δ − 1 − W_c`.
     pub w_c: f64,
     /// Direction in which the branch was traced (decreasing: approached
@@ -32,7 +36,7 @@ pub struct Retraction {
     pub direction: Direction,
 }
 
-impl<L: TractionLaw> MicroProblem<L> {
+impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
     /// Deflection of the membrane under the largest pull-off force, 2πγR_s,
     /// as a point load: `(π a 𝓕 𝓡_f²/c)^{1/3}` with `𝓕 = 2` (Föppl's
     /// point-loaded membrane, `W ~ (load 𝓡_f²/c)^{1/3}`, whose coefficient
@@ -40,10 +44,10 @@ impl<L: TractionLaw> MicroProblem<L> {
     /// pull-off sits at 100.98). Large holes deflect this far before they
     /// let go, so the retraction's reach and step scale with it.
     pub fn point_load_deflection(&self) -> f64 {
-        let values = self.problem.parameter_values();
+        let values = MicroParameters::from_values(self.problem.parameter_values());
         let rf = self.problem.model().inner.rf;
-        let load = std::f64::consts::PI * values[param::ADHESION] * 2.0;
-        (load * rf * rf / values[param::COMPATIBILITY]).cbrt()
+        let load = std::f64::consts::PI * values.adhesion * 2.0;
+        (load * rf * rf / values.compatibility).cbrt()
     }
 
     /// The attached state at `Δ = delta`: on the disc under pressure first
@@ -59,10 +63,10 @@ impl<L: TractionLaw> MicroProblem<L> {
         problem.set("delta", delta)?;
         if let (Some(bulge), Geometry::Disc) = (&self.bulge, self.geometry()) {
             let mut start = bulge.solution.clone();
-            let shift = start.params[param::DELTA] - delta;
+            let shift = MicroParameters::of(&start).delta - delta;
             let m = start.states;
             start.values.iter_mut().step_by(m).for_each(|v| *v += shift);
-            start.params[param::DELTA] = delta;
+            start.params[problem.index("delta")?] = delta;
             if let Ok(solution) = problem.solve(&Guess::Solution(&start), &self.newton) {
                 return Ok(solution);
             }
@@ -158,7 +162,9 @@ impl<L: TractionLaw> MicroProblem<L> {
             },
             ..Default::default()
         };
+        let force = self.output_index("force")?;
         let mut stopper = PullOffStop {
+            force,
             enabled: stop_after_pull_off,
             direction,
             peak: None,
@@ -170,6 +176,7 @@ impl<L: TractionLaw> MicroProblem<L> {
             .map_err(|e: ContinuationError| ModelError::Continuation(Box::new(e)))?;
         Ok(Retraction {
             branch,
+            force,
             w_c,
             direction,
         })
@@ -180,6 +187,8 @@ impl<L: TractionLaw> MicroProblem<L> {
 /// a stable segment, then the force below 90 % of it or a fold; or, when
 /// retracting, the jump-out fold that ends the attached segment.
 struct PullOffStop {
+    /// Position of the force among the outputs.
+    force: usize,
     enabled: bool,
     direction: Direction,
     peak: Option<f64>,
@@ -193,7 +202,7 @@ impl Observer for PullOffStop {
         match (kind, self.peak) {
             (SpecialKind::Fold, Some(peak)) if self.enabled => bracket
                 .iter()
-                .any(|outputs| outputs.first().is_none_or(|&force| force >= peak)),
+                .any(|outputs| outputs.get(self.force).is_none_or(|&force| force >= peak)),
             _ => true,
         }
     }
@@ -201,7 +210,8 @@ impl Observer for PullOffStop {
     fn on_point(&mut self, point: &BranchPoint, _: &Solution) -> Flow {
         match self.peak {
             Some(peak)
-                if self.enabled && (self.folded_after_peak || point.outputs[0] < 0.9 * peak) =>
+                if self.enabled
+                    && (self.folded_after_peak || point.outputs[self.force] < 0.9 * peak) =>
             {
                 Flow::Stop
             }
@@ -217,14 +227,14 @@ impl Observer for PullOffStop {
                 self.peak = Some(
                     self.peak
                         .unwrap_or(f64::NEG_INFINITY)
-                        .max(special.outputs[0]),
+                        .max(special.outputs[self.force]),
                 );
             }
             SpecialKind::Fold
                 if self.direction == Direction::Increasing
                     && special.stable_before == Some(true) =>
             {
-                let f = special.outputs[0];
+                let f = special.outputs[self.force];
                 self.peak = Some(self.peak.unwrap_or(f64::NEG_INFINITY).max(f));
                 self.folded_after_peak = true;
             }

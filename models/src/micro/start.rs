@@ -15,8 +15,10 @@ use tabor_framework::continuation::{Bounds, Direction, Folds, StepControl};
 use tabor_framework::observe::OnPoint;
 use tabor_framework::prelude::*;
 
-use super::model::{param, Geometry, Micro};
+use super::model::{Geometry, Micro};
+use super::parameters::MicroParameters;
 use crate::error::ModelError;
+use crate::structure::Structure;
 use crate::traction::TractionLaw;
 
 /// Step in `s` (ln of the tension) of the first attempt; failures halve it.
@@ -31,31 +33,32 @@ const MIN_STEP: f64 = 0.3;
 ///
 /// # Errors
 /// [`ModelError`] with the Newton or continuation diagnostics.
-pub fn solve_from_flat<L: TractionLaw>(
-    problem: &mut BvpProblem<Micro<L>>,
+pub fn solve_from_flat<L: TractionLaw, S: Structure>(
+    problem: &mut BvpProblem<Micro<L, S>>,
     options: &NewtonOptions,
 ) -> Result<Solution, ModelError> {
-    let values = problem.parameter_values().to_vec();
+    let values = MicroParameters::from_values(problem.parameter_values());
     let model = &problem.model().inner;
-    let scale = 1.0 + values[param::ADHESION] + values[param::PRESSURE] * model.rf;
-    let tension = values[param::PRETENSION];
+    let scale = 1.0 + values.adhesion + values.pressure * model.rf;
     let h0 = 1e3 * scale;
     let s0 = h0.ln_1p();
-    let sides = model.states() / 4;
+    let sides = match model.geometry {
+        Geometry::Disc => 1,
+        Geometry::Split => 2,
+    };
+    let delta = values.delta;
+    // The flat structure W = 0, i.e. V = −Δ, under the added tension.
+    let flat_state = model.structure.flat(delta, values.pretension + h0);
     if model.geometry == Geometry::Split {
-        // The flat membrane meets the cut gap where Δ + a²/2 = G*.
-        let depth = model.law.contact_gap() - values[param::DELTA];
+        // The flat structure meets the cut gap where Δ + a²/2 = G*.
+        let depth = model.law.contact_gap() - delta;
         if depth <= 0.0 {
-            return Err(ModelError::NoContact {
-                delta: values[param::DELTA],
-            });
+            return Err(ModelError::NoContact { delta });
         }
         problem.set("contact", (2.0 * depth).sqrt())?;
     }
     problem.set("homotopy", s0)?;
-    // The flat membrane W = 0, i.e. V = −Δ.
-    let delta = values[param::DELTA];
-    let flat = move |_r: f64| [-delta, 0.0, tension + h0, 0.0].repeat(sides);
+    let flat = move |_r: f64| flat_state.repeat(sides);
     let mut solution = problem.solve(&Guess::Function(&flat), options)?;
     let (mut s, mut step) = (s0, STEP);
     while s > 0.0 {
@@ -90,8 +93,8 @@ pub fn solve_from_flat<L: TractionLaw>(
 
 /// Lower `s` to zero by pseudo-arclength continuation (through the snap
 /// folds), then solve exactly at zero from the two points that bracket it.
-fn through_folds<L: TractionLaw>(
-    problem: &mut BvpProblem<Micro<L>>,
+fn through_folds<L: TractionLaw, S: Structure>(
+    problem: &mut BvpProblem<Micro<L, S>>,
     start: Solution,
     options: &NewtonOptions,
 ) -> Result<Solution, ModelError> {
@@ -128,7 +131,7 @@ fn through_folds<L: TractionLaw>(
     });
     Palc.run(problem, &start, "homotopy", &continuation, &mut keep)
         .map_err(|e| ModelError::Continuation(Box::new(e)))?;
-    let s = |x: &Solution| x.params[param::HOMOTOPY];
+    let s = |x: &Solution| MicroParameters::of(x).homotopy;
     let t = (s(&before) / (s(&before) - s(&after))).clamp(0.0, 1.0);
     let guess: Vec<f64> = before
         .values

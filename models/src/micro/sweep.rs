@@ -9,10 +9,10 @@
 use tabor_framework::continuation::fold::LocatedFold;
 use tabor_framework::prelude::*;
 
-use super::model::param;
 use super::problem::MicroProblem;
 use super::pulloff::{PullOff, PullOffKind};
 use crate::error::ModelError;
+use crate::structure::{Membrane, Structure};
 use crate::tabor::Dimensionless;
 use crate::traction::TractionLaw;
 
@@ -29,15 +29,30 @@ pub struct SweepPoint {
     pub warm: bool,
 }
 
-/// Pull-off forces for `inputs` in order, each warm-started from the one
-/// before; `on_point` is called as each finishes (for streaming output) and
-/// may return `false` to stop early.
+/// Pull-off forces of the membrane for `inputs` in order (see [`sweep_with`]).
+///
+/// # Errors
+/// As [`sweep_with`].
+pub fn sweep<L: TractionLaw>(
+    law: &L,
+    inputs: &[Dimensionless],
+    spacing: f64,
+    scheme: Scheme,
+    on_point: impl FnMut(&SweepPoint) -> bool,
+) -> Result<Vec<SweepPoint>, ModelError> {
+    sweep_with(law, &Membrane, inputs, spacing, scheme, on_point)
+}
+
+/// Pull-off forces of `structure` for `inputs` in order, each warm-started
+/// from the one before; `on_point` is called as each finishes (for
+/// streaming output) and may return `false` to stop early.
 ///
 /// # Errors
 /// [`ModelError`] if a point fails both ways; the points before it were
 /// already passed to `on_point`.
-pub fn sweep<L: TractionLaw>(
+pub fn sweep_with<L: TractionLaw, S: Structure>(
     law: &L,
+    structure: &S,
     inputs: &[Dimensionless],
     spacing: f64,
     scheme: Scheme,
@@ -45,8 +60,11 @@ pub fn sweep<L: TractionLaw>(
 ) -> Result<Vec<SweepPoint>, ModelError> {
     let mut points: Vec<SweepPoint> = Vec::with_capacity(inputs.len());
     let mut pieces = Pieces::default();
+    let build = |input: &Dimensionless| {
+        MicroProblem::rescaled_with(law.clone(), structure.clone(), input, spacing, scheme)
+    };
     for input in inputs {
-        let problem = MicroProblem::rescaled(law.clone(), input, spacing, scheme)?;
+        let problem = build(input)?;
         let warm = points
             .last()
             // A fold of the other geometry cannot start this one's Newton.
@@ -55,12 +73,10 @@ pub fn sweep<L: TractionLaw>(
                 let kind = last.pull_off.kind;
                 let level = pieces.level.max(pieces_for(&last.input, input));
                 let (fold, deepest) = warm_fold(
-                    law,
+                    &build,
                     &last.input,
                     input,
                     (kind, &last.pull_off.located),
-                    spacing,
-                    scheme,
                     (0, level),
                 )
                 .ok()?;
@@ -121,7 +137,10 @@ fn jumped(last: Option<&SweepPoint>, pull: &PullOff, input: &Dimensionless) -> b
 /// two agree within ten times their estimates, else the cold one (`warm =
 /// false`). Where the retraction fails, the warm point stands: it passed
 /// every check of a pull-off.
-fn confirm_cold<L: TractionLaw>(problem: &MicroProblem<L>, warm: PullOff) -> (PullOff, bool) {
+fn confirm_cold<L: TractionLaw, S: Structure>(
+    problem: &MicroProblem<L, S>,
+    warm: PullOff,
+) -> (PullOff, bool) {
     match problem.pull_off(&mut ()) {
         Ok(cold) if (cold.f_c - warm.f_c).abs() > 10.0 * (cold.f_c_error + warm.f_c_error) => {
             (cold, false)
@@ -206,22 +225,26 @@ impl Pieces {
 /// `2^skip` geometric pieces from the start, and a piece whose Newton fails
 /// is split at its geometric midpoint, down to `MAX_HALVINGS` levels
 /// (`depth` counts the levels so far).
-fn warm_fold<L: TractionLaw>(
-    law: &L,
+fn warm_fold<L: TractionLaw, S: Structure>(
+    build: &impl Fn(&Dimensionless) -> Result<MicroProblem<L, S>, ModelError>,
     from: &Dimensionless,
     to: &Dimensionless,
     (kind, located): (PullOffKind, &LocatedFold),
-    spacing: f64,
-    scheme: Scheme,
     (depth, skip): (usize, usize),
 ) -> Result<(LocatedFold, usize), ModelError> {
     if skip == 0 || depth >= MAX_HALVINGS {
-        let problem = MicroProblem::rescaled(law.clone(), to, spacing, scheme)?;
+        let problem = build(to)?;
         let mut start = located.clone();
+        // The new point's fixed parameters; the fold's unknowns (Δ and the
+        // contact radius) start where the last point left them.
+        let names = problem.problem.parameter_names();
         let values = problem.problem.parameter_values();
-        for i in [param::ADHESION, param::PRETENSION, param::PRESSURE] {
-            start.solution.params[i] = values[i];
-            start.extended.params[i] = values[i];
+        let inner = problem.problem.model().inner_parameters();
+        for (i, name) in names.iter().enumerate().take(inner) {
+            if name != "delta" && name != "contact" {
+                start.solution.params[i] = values[i];
+                start.extended.params[i] = values[i];
+            }
         }
         match MicroProblem::relocate(&problem.problem, kind, &start, &problem.newton) {
             Ok(fold) => return Ok((fold, depth)),
@@ -231,8 +254,8 @@ fn warm_fold<L: TractionLaw>(
     }
     let mid = midpoint(from, to);
     let next = (depth + 1, skip.saturating_sub(1));
-    let (half, first) = warm_fold(law, from, &mid, (kind, located), spacing, scheme, next)?;
-    let (fold, second) = warm_fold(law, &mid, to, (kind, &half), spacing, scheme, next)?;
+    let (half, first) = warm_fold(build, from, &mid, (kind, located), next)?;
+    let (fold, second) = warm_fold(build, &mid, to, (kind, &half), next)?;
     Ok((fold, first.max(second)))
 }
 

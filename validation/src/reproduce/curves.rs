@@ -110,13 +110,18 @@ pub fn micro_curve(file: &str, input: &Dimensionless) -> Result<MicroCurve, JobE
     let problem = MicroProblem::rescaled(Lj39, input, DEFAULT_SPACING, Scheme::Collocation)?
         .for_whole_branch(DEFAULT_SPACING)?;
     let h_max = h.last().copied().unwrap_or(10.0);
-    let branch = problem
-        .retraction(Some(h_max + 1.0), false, &mut ())?
-        .branch;
+    let retraction = problem.retraction(Some(h_max + 1.0), false, &mut ())?;
+    let (branch, force) = (retraction.branch, retraction.force);
     let ours: Vec<(f64, f64, bool)> = branch
         .points
         .iter()
-        .map(|p| (p.parameter - 1.0, p.outputs[0], p.stable.unwrap_or(true)))
+        .map(|p| {
+            (
+                p.parameter - 1.0,
+                p.outputs[force],
+                p.stable.unwrap_or(true),
+            )
+        })
         .collect();
     // Compared at our points on the attached stable branch (up to the first
     // fold) inside their range up to their pull-off, against their dense
