@@ -47,6 +47,9 @@ pub struct Micro<L, S = Membrane> {
     pub geometry: Geometry,
     /// Stretch of the split geometry's outer map (see [`split::outer_stretch`]; 0: cubic).
     pub outer_stretch: f64,
+    /// States of the structure on one side (its names counted once: the
+    /// equations ask for it at every node).
+    side: usize,
 }
 
 impl<L: TractionLaw, S: Structure> Micro<L, S> {
@@ -61,6 +64,7 @@ impl<L: TractionLaw, S: Structure> Micro<L, S> {
         outer_stretch: f64,
     ) -> Self {
         let own = structure.parameters().iter().map(|p| p.value).collect();
+        let side = structure.state_names().len();
         Self {
             law,
             structure,
@@ -69,12 +73,13 @@ impl<L: TractionLaw, S: Structure> Micro<L, S> {
             own,
             geometry,
             outer_stretch,
+            side,
         }
     }
 
     /// States of the structure on one side.
     fn side_states(&self) -> usize {
-        self.structure.states()
+        self.side
     }
 
     /// The same model starting from parameter values `values` (in the

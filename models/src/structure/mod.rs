@@ -92,7 +92,7 @@ pub trait Structure: Clone + std::fmt::Debug + Send + Sync {
     /// tension `tension` (where the start's homotopy begins).
     fn flat(&self, delta: f64, tension: f64) -> Vec<f64>;
 
-    /// Number of states.
+    /// Number of states (the length of [`Structure::state_names`]).
     fn states(&self) -> usize {
         self.state_names().len()
     }
