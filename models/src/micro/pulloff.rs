@@ -223,8 +223,7 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
     /// shift of Δ_c between the meshes: a plain solve there, 9e-9 below the
     /// refined fold at λ_E = 1 and under 2e-10 from λ_E = 10 (𝓡_f = 100),
     /// against error estimates of 3e-7 and 1e-8, at a fraction of the cost
-    /// (the fold system has twice the states and nested dual numbers; the
-    /// Fig 4a sweep takes 1.02 → 0.79 s). A jump-out is
+    /// (the fold system has twice the states and nested dual numbers). A jump-out is
     /// not stationary (the force there moves with the fold): it is
     /// re-located on the halved mesh.
     ///

@@ -85,8 +85,8 @@ pub fn outer_stretch(rf: f64, lambda: f64) -> f64 {
 /// Largest ξ-spacing away from the cut, per unit of the fine spacing `h`
 /// (1/25 at the default `h = 0.05`): tied to `h` so that refining `h`
 /// refines the whole mesh, which convergence studies rely on. At the default
-/// the far field then contributes ~2e-7 to F_c at λ = 1 (1/64 gave ~1e-8
-/// for 1.8× the nodes and time; the issue asks for 1e-6).
+/// the far field then contributes ~2e-7 to F_c at λ = 1, within the default
+/// tolerance 1e-6.
 const MAX_SPACING_PER_H: f64 = 0.8;
 /// Growth of the spacing per interval away from the cut.
 const GROWTH: f64 = 1.1;

@@ -103,8 +103,7 @@ fn through_folds<L: TractionLaw, S: Structure>(
             initial: 0.05,
             max: f64::INFINITY,
             // Chord iterations are cheap next to the hundreds of steps a strongly
-            // adhering membrane needs to wrap the sphere (λ_E = 1000: 2.4 s at 6,
-            // 2.0 s at 8, 2.3 s at 10; smaller λ unchanged).
+            // adhering membrane needs to wrap the sphere (docs/notes.md).
             target_iterations: 8,
             ..Default::default()
         },
