@@ -12,7 +12,7 @@ use tabor_framework::continuation::fold::relocate_extremum;
 use tabor_framework::continuation::{Bounds, ContinuationError, Location, StepControl};
 use tabor_framework::prelude::*;
 
-use super::model::Jkr;
+use super::model::{Jkr, JkrParameters};
 use crate::error::{check_non_negative, check_open, check_positive, ModelError, ParameterError};
 use crate::tabor::check_nu;
 
@@ -128,7 +128,11 @@ impl MacroProblem {
             nu: input.nu,
             rs_bar,
             rf_bar: rs_bar / input.alpha,
-            start: [1e-4 * rs_bar, 0.0, 1.0],
+            start: JkrParameters {
+                contact_radius: 1e-4 * rs_bar,
+                delta: 0.0,
+                adhesion: 1.0,
+            },
         };
         let mesh = Mesh::uniform(0.0, 1.0, intervals.max(8))
             .map_err(tabor_framework::error::SetupError::from)?;
@@ -190,14 +194,14 @@ impl MacroProblem {
             let solution = match history.last() {
                 None => self.solve_at(a, 1.0)?,
                 Some(last) => {
-                    let from = last.params[0];
+                    let from = contact_radius(last);
                     self.step_to(&mut history, from, a, 0)?
                 }
             };
             points.push(MacroPoint {
                 a,
                 delta: solution.parameter("delta").unwrap_or(f64::NAN) - delta0,
-                f: solution.outputs[0],
+                f: force(&solution),
                 stable: true,
             });
             history.push(solution);
@@ -218,7 +222,7 @@ impl MacroProblem {
         let mut problem = self.problem.clone();
         let attempt = match history.as_slice() {
             [.., older, last] => {
-                let t = (a - last.params[0]) / (last.params[0] - older.params[0]);
+                let t = (a - contact_radius(last)) / (contact_radius(last) - contact_radius(older));
                 let extrapolate = |x: &[f64], y: &[f64]| -> Vec<f64> {
                     x.iter().zip(y).map(|(p, q)| p + t * (p - q)).collect()
                 };
@@ -299,7 +303,7 @@ impl MacroProblem {
             .iter()
             .filter(|s| matches!(s.location, Location::Converged { .. }))
             .filter_map(|s| s.located.as_deref())
-            .max_by(|a, b| a.solution.outputs[0].total_cmp(&b.solution.outputs[0]));
+            .max_by(|a, b| force(&a.solution).total_cmp(&force(&b.solution)));
         let Some(coarse) = best else {
             return Err(ModelError::NoPullOff {
                 delta_reached: a_max,
@@ -313,7 +317,7 @@ impl MacroProblem {
             problem.mesh.halved(),
             &self.newton,
         )?;
-        let (f_coarse, f_fine) = (coarse.solution.outputs[0], fine.solution.outputs[0]);
+        let (f_coarse, f_fine) = (force(&coarse.solution), force(&fine.solution));
         let a_c = fine
             .solution
             .parameter("contact_radius")
@@ -327,16 +331,37 @@ impl MacroProblem {
             rs_bar,
             rf_bar: problem.model().inner.rf_bar,
         };
+        let position = |names: &[String], name: &str| names.iter().position(|n| n == name);
+        let (Some(delta_at), Some(force_at)) = (
+            position(&branch.free_names, "delta"),
+            position(&branch.output_names, "force"),
+        ) else {
+            return Err(tabor_framework::error::SetupError::UnknownOutput {
+                name: "delta or force".into(),
+                known: branch.output_names.join(", "),
+            }
+            .into());
+        };
         let points = branch
             .points
             .iter()
             .map(|p| MacroPoint {
                 a: p.parameter,
-                delta: p.free[0] - delta0,
-                f: p.outputs[0],
+                delta: p.free[delta_at] - delta0,
+                f: p.outputs[force_at],
                 stable: p.parameter >= a_c,
             })
             .collect();
         Ok(MacroBranch { points, pull_off })
     }
+}
+
+/// The force `𝓕` of a solution of the macro model.
+fn force(solution: &Solution) -> f64 {
+    solution.output("force").unwrap_or(f64::NAN)
+}
+
+/// The contact radius A of a solution of the macro model.
+fn contact_radius(solution: &Solution) -> f64 {
+    solution.parameter("contact_radius").unwrap_or(f64::NAN)
 }

@@ -5,4 +5,4 @@ mod branch;
 mod model;
 
 pub use branch::{MacroBranch, MacroInput, MacroProblem, MacroPullOff};
-pub use model::Jkr;
+pub use model::{Jkr, JkrParameters};

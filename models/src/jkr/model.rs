@@ -36,9 +36,29 @@ pub struct Jkr {
     pub rs_bar: f64,
     /// R̄_f = R̄_s/α.
     pub rf_bar: f64,
-    /// Starting `[contact_radius, delta, adhesion]`.
-    pub start: [f64; 3],
+    /// Starting values of the parameters.
+    pub start: JkrParameters,
 }
+
+/// The macro model's parameters: `contact_radius` A, `delta` Δ̄ and
+/// `adhesion` a (1, or 0 for the membrane without adhesion).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JkrParameters {
+    /// Contact radius A.
+    pub contact_radius: f64,
+    /// Displacement Δ̄.
+    pub delta: f64,
+    /// Adhesion switch a.
+    pub adhesion: f64,
+}
+
+/// Position of each parameter in the model's parameter vector (the one
+/// place the layout is written down; outside the model they go by name).
+const CONTACT_RADIUS: usize = 0;
+const DELTA: usize = 1;
+const ADHESION: usize = 2;
+/// Position of the force among the outputs.
+const FORCE: usize = 0;
 
 impl Jkr {
     /// `R̄(s)` and `dR̄/ds` for contact radius `a`.
@@ -59,11 +79,13 @@ impl Model for Jkr {
     }
 
     fn parameters(&self) -> Vec<Parameter> {
-        ["contact_radius", "delta", "adhesion"]
-            .iter()
-            .zip(self.start)
-            .map(|(n, v)| Parameter::new(*n, v))
-            .collect()
+        let s = &self.start;
+        // In the order CONTACT_RADIUS, DELTA, ADHESION.
+        vec![
+            Parameter::new("contact_radius", s.contact_radius),
+            Parameter::new("delta", s.delta),
+            Parameter::new("adhesion", s.adhesion),
+        ]
     }
 
     fn boundary_conditions(&self) -> usize {
@@ -71,7 +93,7 @@ impl Model for Jkr {
     }
 
     fn rhs<D: Scalar>(&self, s: f64, y: &[D], p: &[D], dy: &mut [D]) {
-        let (r, dr) = self.radius(s, p[0]);
+        let (r, dr) = self.radius(s, p[CONTACT_RADIUS]);
         let (dw, phi, dphi) = (y[1], y[2], y[3]);
         // One reciprocal each of Φ̄ and R̄ instead of five divisions (each a
         // division of every dual component in the Jacobian).
@@ -86,7 +108,7 @@ impl Model for Jkr {
     }
 
     fn boundary<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], res: &mut [D]) {
-        let (a, delta, adhesion) = (p[0], p[1], p[2]);
+        let (a, delta, adhesion) = (p[CONTACT_RADIUS], p[DELTA], p[ADHESION]);
         let rs2 = self.rs_bar * self.rs_bar;
         res[0] = ya[1] - a + adhesion * self.rs_bar * (a * (2.0 * self.gamma) / ya[2]).sqrt();
         res[1] = ya[2] - a * ya[3] - a * a * a / (8.0 * rs2);
@@ -104,8 +126,8 @@ impl Model for Jkr {
     }
 
     fn output<D: Scalar>(&self, ya: &[D], _yb: &[D], p: &[D], _i: &[D], o: &mut [D]) {
-        let a = p[0];
+        let a = p[CONTACT_RADIUS];
         let scale = self.gamma * self.rs_bar * self.rs_bar;
-        o[0] = -(ya[2] * ya[1] * 2.0) / scale - a * a * (self.pressure / scale);
+        o[FORCE] = -(ya[2] * ya[1] * 2.0) / scale - a * a * (self.pressure / scale);
     }
 }
