@@ -1,5 +1,7 @@
 //! How to add a traction law: one small type implementing `TractionLaw`,
-//! then the micro model runs with it unchanged (no Jacobian to write).
+//! checked by `traction::testing::law_is_consistent`, then the micro model
+//! runs with it unchanged (no Jacobian to write). The law gives no closed
+//! form for its contact gap, so the trait's numerical default finds it.
 //!
 //! `cargo run --release -p tabor-models --example new_traction_law`
 
@@ -7,6 +9,7 @@ use tabor_framework::prelude::*;
 use tabor_framework::Scalar;
 use tabor_models::micro::MicroProblem;
 use tabor_models::tabor::Dimensionless;
+use tabor_models::traction::testing::law_is_consistent;
 use tabor_models::traction::TractionLaw;
 
 /// A Lennard-Jones 4–10 law written out by hand (the library's `LjNm` does
@@ -28,6 +31,21 @@ impl TractionLaw for Lj410 {
 }
 
 fn main() {
+    let report = match law_is_consistent(&Lj410) {
+        Ok(report) => report,
+        Err(defect) => {
+            eprintln!("{}: {defect}", Lj410.name());
+            std::process::exit(2);
+        }
+    };
+    println!(
+        "{}: contact gap G* = {:.12} (2.5^(1/6) = {:.12}), intrinsic range {:.6}, work {:.12}",
+        report.name,
+        report.contact_gap,
+        2.5f64.powf(1.0 / 6.0),
+        report.intrinsic_range,
+        report.work
+    );
     let d = Dimensionless {
         lambda_e: 0.5,
         lambda_t: f64::INFINITY,
@@ -61,6 +79,13 @@ fn main() {
 mod tests {
     use super::*;
     use tabor_models::traction::LjNm;
+
+    #[test]
+    fn is_consistent_and_cut_at_its_own_maximum() {
+        let report = law_is_consistent(&Lj410).unwrap();
+        let exact = 2.5f64.powf(1.0 / 6.0);
+        assert!((report.contact_gap - exact).abs() < 1e-12 * exact);
+    }
 
     #[test]
     fn matches_the_library_law() {

@@ -26,8 +26,14 @@ impl TractionLaw for Lj39 {
 
 #[cfg(test)]
 mod tests {
+    /// Consistent, with intrinsic range `1/t(3^(1/6)) = 9√3/16`.
     #[test]
     fn consistent() {
-        super::super::checks::law_is_consistent(&super::Lj39);
+        let report = crate::traction::testing::law_is_consistent(&super::Lj39).unwrap();
+        approx::assert_relative_eq!(
+            report.intrinsic_range,
+            9.0 * 3f64.sqrt() / 16.0,
+            max_relative = 1e-14
+        );
     }
 }

@@ -54,7 +54,7 @@ mod tests {
 
     #[test]
     fn consistent_and_validated() {
-        super::super::checks::law_is_consistent(&LjNm::new(4, 10).unwrap());
+        crate::traction::testing::law_is_consistent(&LjNm::new(4, 10).unwrap()).unwrap();
         assert!(LjNm::new(5, 5).is_err());
     }
 }

@@ -43,8 +43,11 @@ impl TractionLaw for Morse {
 
 #[cfg(test)]
 mod tests {
+    /// Consistent, with intrinsic range `1/t(G*) = 2ρ`.
     #[test]
     fn consistent() {
-        super::super::checks::law_is_consistent(&super::Morse::new(0.5).unwrap());
+        let law = super::Morse::new(0.5).unwrap();
+        let report = crate::traction::testing::law_is_consistent(&law).unwrap();
+        approx::assert_relative_eq!(report.intrinsic_range, 1.0, max_relative = 1e-14);
     }
 }
