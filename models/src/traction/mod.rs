@@ -12,6 +12,7 @@ mod lj_3_9;
 mod lj_nm;
 mod maximum;
 mod morse;
+mod rydberg;
 mod spec;
 pub mod testing;
 
@@ -19,6 +20,7 @@ pub use lj_3_9::Lj39;
 pub use lj_nm::LjNm;
 pub use maximum::numerical_contact_gap;
 pub use morse::Morse;
+pub use rydberg::Rydberg;
 pub use spec::{AnyLaw, LawSpec, LawSpecError, LAW_SPELLINGS};
 
 use tabor_framework::Scalar;

@@ -1,12 +1,12 @@
 //! Choosing a law by name: the spelling users write (`lj-3-9`, `lj:4,10`,
-//! `morse:0.5`) and [`AnyLaw`], which runs whichever was chosen.
+//! `morse:0.5`, `rydberg:0.5`) and [`AnyLaw`], which runs whichever was chosen.
 
 use std::fmt;
 use std::str::FromStr;
 
 use tabor_framework::Scalar;
 
-use super::{Lj39, LjNm, Morse, TractionLaw};
+use super::{Lj39, LjNm, Morse, Rydberg, TractionLaw};
 use crate::error::ParameterError;
 
 /// The laws that can be chosen by name, with their parameters.
@@ -27,10 +27,15 @@ pub enum LawSpec {
         /// Range ρ.
         range: f64,
     },
+    /// `rydberg:RANGE`: the Rydberg (universal binding-energy) law of range RANGE.
+    Rydberg {
+        /// Range ℓ.
+        range: f64,
+    },
 }
 
 /// The accepted spellings, for error messages.
-pub const LAW_SPELLINGS: &str = "lj-3-9, lj:N,M, morse:RANGE";
+pub const LAW_SPELLINGS: &str = "lj-3-9, lj:N,M, morse:RANGE, rydberg:RANGE";
 
 impl fmt::Display for LawSpec {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -38,6 +43,7 @@ impl fmt::Display for LawSpec {
             Self::Lj39 => write!(f, "lj-3-9"),
             Self::LjNm { n, m } => write!(f, "lj:{n},{m}"),
             Self::Morse { range } => write!(f, "morse:{range}"),
+            Self::Rydberg { range } => write!(f, "rydberg:{range}"),
         }
     }
 }
@@ -70,6 +76,9 @@ impl FromStr for LawSpec {
             ("morse", range) => Self::Morse {
                 range: range.parse().map_err(|_| unknown())?,
             },
+            ("rydberg", range) => Self::Rydberg {
+                range: range.parse().map_err(|_| unknown())?,
+            },
             _ => return Err(unknown()),
         };
         spec.build()?;
@@ -87,6 +96,7 @@ impl LawSpec {
             Self::Lj39 => AnyLaw::Lj39(Lj39),
             Self::LjNm { n, m } => AnyLaw::LjNm(LjNm::new(n, m)?),
             Self::Morse { range } => AnyLaw::Morse(Morse::new(range)?),
+            Self::Rydberg { range } => AnyLaw::Rydberg(Rydberg::new(range)?),
         })
     }
 }
@@ -113,6 +123,8 @@ pub enum AnyLaw {
     LjNm(LjNm),
     /// Morse.
     Morse(Morse),
+    /// Rydberg.
+    Rydberg(Rydberg),
 }
 
 /// Forward a call to the law inside.
@@ -122,6 +134,7 @@ macro_rules! each {
             AnyLaw::Lj39($l) => $call,
             AnyLaw::LjNm($l) => $call,
             AnyLaw::Morse($l) => $call,
+            AnyLaw::Rydberg($l) => $call,
         }
     };
 }
@@ -150,7 +163,7 @@ mod tests {
 
     #[test]
     fn spellings_round_trip_and_bad_ones_are_refused() {
-        for text in ["lj-3-9", "lj:4,10", "morse:0.5"] {
+        for text in ["lj-3-9", "lj:4,10", "morse:0.5", "rydberg:0.7"] {
             let spec: LawSpec = text.parse().unwrap();
             assert_eq!(spec.to_string(), text);
         }
