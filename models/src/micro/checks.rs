@@ -11,6 +11,8 @@
 //! * the contact radius at pull-off inside `0.95 𝓡_f`: beyond it the
 //!   sphere covers the membrane, outside the model (a free annulus between
 //!   contact line and clamp, no adhesion to the substrate);
+//! * the gap positive at every node: a law with a finite repulsion (Morse,
+//!   Rydberg, a table) lets the membrane be pushed through the sphere;
 //! * global vertical equilibrium: the clamp's vertical load
 //!   ([`Structure::clamp_load`], `−𝓡_f N W'(𝓡_f)` for the membrane) equals
 //!   `a 𝓕/2 + p 𝓡_f²/2` (the field equation integrated over the disc):
@@ -67,6 +69,19 @@ pub fn contact_radius<L: TractionLaw, S: Structure>(
     }
 }
 
+/// Smallest gap `G = R²/2 − W + Δ` over the nodes of `solution`.
+fn smallest_gap<L: TractionLaw, S: Structure>(
+    problem: &MicroProblem<L, S>,
+    solution: &Solution,
+) -> f64 {
+    let delta = MicroParameters::of(solution).delta;
+    let profile = problem.problem.model().inner.profile(solution);
+    profile
+        .iter()
+        .map(|&(r, w)| 0.5 * r * r - w + delta)
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// Relative violation of vertical equilibrium by `solution`: the load the
 /// clamp carries against the traction and pressure applied.
 pub(crate) fn equilibrium_residual<L: TractionLaw, S: Structure>(
@@ -111,6 +126,13 @@ pub(crate) fn check<L: TractionLaw, S: Structure>(
             format!(
                 "F_c = {f:.6e} +- {e:.1e} is negative: not the attached segment's largest force"
             ),
+        );
+    }
+    let gap = smallest_gap(problem, &pull.solution);
+    if gap.is_nan() || gap <= 0.0 {
+        return unverified(
+            "positive gap",
+            format!("the smallest gap is G = {gap:.3e}: the membrane passes through the sphere"),
         );
     }
     let law = &problem.problem.model().inner.law;
