@@ -6,7 +6,8 @@
 //! `∫₁^∞ t(G) dG = 1` (the physical traction is `(γ/z0) t(g/z0)`), with
 //! `t(1) = 0`. The potential is `U(G) = ∫_G^∞ t dG`, so `U(1) = 1` and the
 //! Bradley force of a rigid membrane is `2 U(Δ)`, maximal (= 2) at `Δ = 1`.
-//! Adding a law is one file and one line here.
+//! Adding a law is one file and one line here (and a [`LawSpec`] variant to
+//! choose it by name); [`testing::law_is_consistent`] checks it.
 
 mod lj_3_9;
 mod lj_nm;
@@ -14,6 +15,7 @@ mod maximum;
 mod morse;
 mod rydberg;
 mod spec;
+pub mod table;
 pub mod testing;
 
 pub use lj_3_9::Lj39;
@@ -22,6 +24,7 @@ pub use maximum::numerical_contact_gap;
 pub use morse::Morse;
 pub use rydberg::Rydberg;
 pub use spec::{AnyLaw, LawSpec, LawSpecError, LAW_SPELLINGS};
+pub use table::Table;
 
 use tabor_framework::Scalar;
 

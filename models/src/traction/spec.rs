@@ -1,12 +1,15 @@
 //! Choosing a law by name: the spelling users write (`lj-3-9`, `lj:4,10`,
-//! `morse:0.5`, `rydberg:0.5`) and [`AnyLaw`], which runs whichever was chosen.
+//! `morse:0.5`, `rydberg:0.5`, `table:FILE.csv`) and [`AnyLaw`], which runs
+//! whichever was chosen.
 
 use std::fmt;
+use std::path::PathBuf;
 use std::str::FromStr;
 
 use tabor_framework::Scalar;
 
-use super::{Lj39, LjNm, Morse, Rydberg, TractionLaw};
+use super::table::TableError;
+use super::{Lj39, LjNm, Morse, Rydberg, Table, TractionLaw};
 use crate::error::ParameterError;
 
 /// The laws that can be chosen by name, with their parameters.
@@ -32,10 +35,16 @@ pub enum LawSpec {
         /// Range ℓ.
         range: f64,
     },
+    /// `table:FILE.csv`: a tabulated law (see [`Table`]), read by
+    /// [`LawSpec::build`], not while parsing the name.
+    Table {
+        /// The CSV file.
+        path: PathBuf,
+    },
 }
 
 /// The accepted spellings, for error messages.
-pub const LAW_SPELLINGS: &str = "lj-3-9, lj:N,M, morse:RANGE, rydberg:RANGE";
+pub const LAW_SPELLINGS: &str = "lj-3-9, lj:N,M, morse:RANGE, rydberg:RANGE, table:FILE.csv";
 
 impl fmt::Display for LawSpec {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -44,6 +53,7 @@ impl fmt::Display for LawSpec {
             Self::LjNm { n, m } => write!(f, "lj:{n},{m}"),
             Self::Morse { range } => write!(f, "morse:{range}"),
             Self::Rydberg { range } => write!(f, "rydberg:{range}"),
+            Self::Table { path } => write!(f, "table:{}", path.display()),
         }
     }
 }
@@ -57,6 +67,9 @@ pub enum LawSpecError {
     /// A parameter of a known law out of range.
     #[error(transparent)]
     Parameter(#[from] ParameterError),
+    /// A table that cannot be read or is not a traction law.
+    #[error(transparent)]
+    Table(#[from] TableError),
 }
 
 impl FromStr for LawSpec {
@@ -79,6 +92,8 @@ impl FromStr for LawSpec {
             ("rydberg", range) => Self::Rydberg {
                 range: range.parse().map_err(|_| unknown())?,
             },
+            // The file is read by `build`, not while the name is parsed.
+            ("table", path) if !path.is_empty() => return Ok(Self::Table { path: path.into() }),
             _ => return Err(unknown()),
         };
         spec.build()?;
@@ -87,16 +102,18 @@ impl FromStr for LawSpec {
 }
 
 impl LawSpec {
-    /// The law itself.
+    /// The law itself (for a table: its file read and checked).
     ///
     /// # Errors
-    /// [`ParameterError`] for parameters out of range.
-    pub fn build(&self) -> Result<AnyLaw, ParameterError> {
-        Ok(match *self {
+    /// [`LawSpecError::Parameter`] for parameters out of range,
+    /// [`LawSpecError::Table`] for a table that is not a law.
+    pub fn build(&self) -> Result<AnyLaw, LawSpecError> {
+        Ok(match self {
             Self::Lj39 => AnyLaw::Lj39(Lj39),
-            Self::LjNm { n, m } => AnyLaw::LjNm(LjNm::new(n, m)?),
-            Self::Morse { range } => AnyLaw::Morse(Morse::new(range)?),
-            Self::Rydberg { range } => AnyLaw::Rydberg(Rydberg::new(range)?),
+            Self::LjNm { n, m } => AnyLaw::LjNm(LjNm::new(*n, *m)?),
+            Self::Morse { range } => AnyLaw::Morse(Morse::new(*range)?),
+            Self::Rydberg { range } => AnyLaw::Rydberg(Rydberg::new(*range)?),
+            Self::Table { path } => AnyLaw::Table(Table::read(path)?),
         })
     }
 }
@@ -125,6 +142,8 @@ pub enum AnyLaw {
     Morse(Morse),
     /// Rydberg.
     Rydberg(Rydberg),
+    /// A table.
+    Table(Table),
 }
 
 /// Forward a call to the law inside.
@@ -135,6 +154,7 @@ macro_rules! each {
             AnyLaw::LjNm($l) => $call,
             AnyLaw::Morse($l) => $call,
             AnyLaw::Rydberg($l) => $call,
+            AnyLaw::Table($l) => $call,
         }
     };
 }
@@ -163,7 +183,13 @@ mod tests {
 
     #[test]
     fn spellings_round_trip_and_bad_ones_are_refused() {
-        for text in ["lj-3-9", "lj:4,10", "morse:0.5", "rydberg:0.7"] {
+        for text in [
+            "lj-3-9",
+            "lj:4,10",
+            "morse:0.5",
+            "rydberg:0.7",
+            "table:data/lj.csv",
+        ] {
             let spec: LawSpec = text.parse().unwrap();
             assert_eq!(spec.to_string(), text);
         }
