@@ -87,7 +87,7 @@ pub enum ModelError {
     #[error(transparent)]
     Continuation(#[from] Box<tabor_framework::continuation::ContinuationError>),
     /// The split geometry needs a contact line, and there is none.
-    #[error("no contact line at delta = {delta}: the sphere does not reach the cut gap 3^(1/6)")]
+    #[error("no contact line at delta = {delta}: the sphere does not reach the law's contact gap, where the split geometry cuts")]
     NoContact {
         /// The displacement asked for.
         delta: f64,

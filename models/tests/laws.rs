@@ -202,7 +202,7 @@ fn a_seeded_sample_of_laws_is_consistent_with_exact_contact_gaps() {
     for _ in 0..40 {
         let n = 2 + (uniform() * 12.0) as i32;
         let m = n + 1 + (uniform() * (14 - n) as f64) as i32;
-        laws.push(AnyLaw::LjNm(LjNm::new(n, m.min(14)).unwrap()));
+        laws.push(AnyLaw::LjNm(LjNm::new(n, m).unwrap()));
         let range = 0.2 + 4.8 * uniform();
         laws.push(AnyLaw::Morse(Morse::new(range).unwrap()));
         laws.push(AnyLaw::Rydberg(Rydberg::new(range).unwrap()));

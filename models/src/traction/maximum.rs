@@ -10,8 +10,10 @@ const SCAN_END: f64 = 1e3;
 const SCAN_GROWTH: f64 = 1.01;
 
 /// Gap of the first maximum of `law`'s traction beyond `G = 1`: where its
-/// dual-number derivative `t'` first turns non-positive ([`first_maximum`]);
-/// the default [`TractionLaw::contact_gap`].
+/// dual-number derivative `t'` first turns non-positive, found by a
+/// geometric scan from `G = 1` and bisection to adjacent floats;
+/// `NaN` if it has none below `G = 1000`. The default
+/// [`TractionLaw::contact_gap`].
 pub fn numerical_contact_gap<L: TractionLaw>(law: &L) -> f64 {
     first_maximum(|g| law.traction(Dual64::from_re(g).derivative()).eps)
 }

@@ -14,7 +14,7 @@
 //! sign once, and has its maximum before the last row; at least
 //! [`MIN_ROWS`] rows.
 //!
-//! The interpolant (see [`spline`](self::spline)) is a cubic spline through
+//! The interpolant (module `spline`) is a cubic spline through
 //! the rows, continued below the first row by its tangent line and beyond
 //! the last row by a power-law tail `t_N (G/G_N)⁻ᵏ`, C² everywhere; `k` is
 //! fixed by the last rows and must exceed 1 for the work to be finite.
