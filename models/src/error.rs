@@ -20,12 +20,18 @@ pub struct ParameterError {
 /// integer digits, about what an f64 carries).
 impl std::fmt::Display for ParameterError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let (name, v, range) = (&self.name, self.value, &self.range);
-        if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&v.abs()) {
-            write!(f, "{name} = {v} is outside {range}")
-        } else {
-            write!(f, "{name} = {v:e} is outside {range}")
-        }
+        let (name, range) = (&self.name, &self.range);
+        write!(f, "{name} = {} is outside {range}", readable(self.value))
+    }
+}
+
+/// A value as messages show it: plain for zero, non-finite values and
+/// 1e-4 ≤ |v| < 1e15, in exponent notation otherwise.
+pub fn readable(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
     }
 }
 

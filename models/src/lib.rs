@@ -8,7 +8,9 @@
 //!   traction law (§4, Appendix B), with its pull-off force;
 //! * [`bradley`]: the rigid Bradley limit and the pressurized Bradley model;
 //! * [`tabor`]: the generalized Tabor parameter λ and its sub-parameters;
-//! * [`traction`]: traction–separation laws, one file each.
+//! * [`traction`]: traction–separation laws, one file each;
+//! * [`app`]: the application layer (typed inputs and results, the jobs),
+//!   which the command line calls and which never prints.
 //!
 //! No model writes a Jacobian: the framework differentiates them with dual numbers.
 #![warn(missing_docs)]
@@ -16,7 +18,9 @@
 // chains would hide the stencil.
 #![allow(clippy::needless_range_loop)]
 
+pub mod app;
 pub mod bradley;
+pub mod digit;
 pub mod error;
 pub mod hencky;
 pub mod jkr;

@@ -44,10 +44,10 @@ use clap::Parser;
 use grid::{grid, select, Cli, Point};
 use report::{RefineRow, Refined, Row};
 use tabor_framework::prelude::Scheme;
+use tabor_models::app::{self, Input};
 use tabor_models::micro::{MicroProblem, DEFAULT_SPACING};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::Lj39;
-use tabor_validation::run::{self, Input};
 
 /// A checked F_c and what came with it.
 #[derive(Clone, Debug)]
@@ -128,12 +128,12 @@ fn dimensionless(p: &Point) -> Dimensionless {
 /// Every call into the application layer for one point: validate the input,
 /// compute the pull-off, and classify the result by the error's exit code.
 /// Validation passed, so an exit-2 error of the solve is the model saying
-/// it does not hold (`ModelError::ContactAtEdge` becomes `JobError::Input`).
+/// it does not hold (`ModelError::ContactAtEdge` becomes `AppError::Input`).
 fn solve(p: &Point) -> Outcome {
     let d = dimensionless(p);
     let class = match Input::from_dimensionless(d) {
         Err(e) => Class::InputRefused(e.to_string()),
-        Ok(input) => match catch_unwind(AssertUnwindSafe(|| run::pull_off(&input))) {
+        Ok(input) => match catch_unwind(AssertUnwindSafe(|| app::pull_off(&input))) {
             Err(payload) => Class::Panic(panic_message(payload.as_ref())),
             Ok(Ok((r, _))) => Class::Ok(Solved {
                 f_c: r.f_c,
@@ -143,7 +143,7 @@ fn solve(p: &Point) -> Outcome {
                 h_c: r.h_c,
                 mesh_points: r.mesh_points,
             }),
-            Ok(Err(e)) if e.exit_code() == 2 => Class::OutsideModel(e.to_string()),
+            Ok(Err(e)) if e.is_bad_input() => Class::OutsideModel(e.to_string()),
             Ok(Err(e)) => Class::SolverFailure(e.to_string()),
         },
     };

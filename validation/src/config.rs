@@ -6,10 +6,11 @@ use std::path::Path;
 
 use serde::Deserialize;
 
+use tabor_models::app::{Input, Swept};
+
+use crate::exit::JobError;
 use crate::input::{Naming, RawInput};
-use crate::print;
-use crate::run::{Input, JobError, Swept};
-use crate::sweep::checked_sweep_job;
+use crate::jobs::{pulloff, sweep};
 
 /// The commented template printed by `tabor example-config`.
 pub const EXAMPLE: &str = r#"# tabor configuration. Quantities carry units; give either the SI block
@@ -24,6 +25,7 @@ z0 = "1 nm"           # LJ equilibrium spacing
 t_pre = "0 N/m"       # pretension (optional)
 p = "0 Pa"            # pressure (Pa, kPa, MPa; optional)
 nu = 0.165            # Poisson ratio (optional, graphene)
+law = "lj-3-9"        # traction law (optional): lj-3-9, lj:N,M or morse:RANGE
 # tol = 1e-6          # relative tolerance on F_c (optional; not with [sweep])
 
 # lambda_e = 10.0     # dimensionless input instead of the block above
@@ -56,6 +58,7 @@ pub struct Config {
     lambda_t: Option<f64>,
     lambda_p: Option<f64>,
     rf_bar: Option<f64>,
+    law: Option<String>,
     tol: Option<f64>,
     /// Optional sweep.
     pub sweep: Option<SweepConfig>,
@@ -201,18 +204,15 @@ impl Config {
         toml::from_str(&text).map_err(|e| JobError::Input(parse_error(path, &text, &e)))
     }
 
-    /// The job input (for the sweep, if the file has one).
+    /// The parameters as given, converted from their units.
     ///
     /// # Errors
-    /// [`JobError::Input`] for a missing or conflicting key, a bad unit or
-    /// an unknown sweep parameter, [`JobError::Parameter`] under its key's
-    /// name for a value out of range.
-    pub fn input(&self) -> Result<Input, JobError> {
-        let swept = self.sweep.as_ref().map(SweepConfig::swept).transpose()?;
+    /// [`JobError::Input`] for a bad unit.
+    fn raw(&self) -> Result<RawInput, JobError> {
         let q = |v: &Option<Quantity>, name: &str, units: &[(&str, f64)]| {
             v.as_ref().map(|t| quantity(name, &t.0, units)).transpose()
         };
-        let raw = RawInput {
+        Ok(RawInput {
             lambda_e: self.lambda_e,
             lambda_t: self.lambda_t,
             lambda_p: self.lambda_p,
@@ -225,14 +225,23 @@ impl Config {
             t_pre: q(&self.t_pre, "t_pre", TENSION)?,
             p: q(&self.p, "p", PRESSURE)?,
             nu: self.nu,
-        };
-        let input = raw.resolve(swept, Naming::Toml)?;
-        match (self.tol, &self.sweep) {
-            (None, _) => Ok(input),
-            (Some(_), Some(_)) => Err(JobError::Input(
-                "tol and [sweep] cannot be combined: sweeps run at the default tolerance".into(),
-            )),
-            (Some(tol), None) => input.with_tolerance("tol", tol),
+            law: self.law.clone(),
+        })
+    }
+
+    /// The pull-off input of a file without `[sweep]`.
+    ///
+    /// # Errors
+    /// [`JobError::Input`] for a missing or conflicting key, a bad unit or
+    /// law, [`JobError::Parameter`] under its key's name for a value out of
+    /// range.
+    pub fn input(&self) -> Result<Input, JobError> {
+        let input = self.raw()?.resolve(None, Naming::Toml)?;
+        match self.tol {
+            None => Ok(input),
+            Some(tol) => Ok(input
+                .with_tolerance(tol)
+                .map_err(|e| JobError::from(e).named(Naming::Toml))?),
         }
     }
 }
@@ -243,14 +252,9 @@ impl SweepConfig {
     /// # Errors
     /// [`JobError::Input`] for an unknown name.
     pub fn swept(&self) -> Result<Swept, JobError> {
-        match self.parameter.as_str() {
-            "lambda-e" => Ok(Swept::LambdaE),
-            "lambda-t" => Ok(Swept::LambdaT),
-            "lambda-p" => Ok(Swept::LambdaP),
-            other => Err(JobError::Input(format!(
-                "sweep.parameter = \"{other}\" is not one of lambda-e, lambda-t, lambda-p"
-            ))),
-        }
+        self.parameter
+            .parse()
+            .map_err(|e| JobError::Input(format!("sweep.parameter = {e}")))
     }
 }
 
@@ -266,20 +270,28 @@ pub fn run_file(path: &Path, json: bool) -> Result<(), JobError> {
         JobError::Parameter(p) => JobError::Input(format!("{}: {p}", path.display())),
         other => other,
     };
-    let input = config.input().map_err(in_file)?;
-    match &config.sweep {
-        Some(sweep) => checked_sweep_job(
-            input.dimensionless,
-            sweep.swept()?,
-            (sweep.from, sweep.to, sweep.points),
-            Path::new(&sweep.out),
-            (sweep.jobs, json),
+    let Some(s) = &config.sweep else {
+        let input = config.input().map_err(in_file)?;
+        return match json {
+            true => pulloff::json(&input),
+            false => pulloff::table(&input).map(drop),
+        };
+    };
+    if config.tol.is_some() {
+        return Err(in_file(JobError::Input(
+            "tol and [sweep] cannot be combined: sweeps run at the default tolerance".into(),
+        )));
+    }
+    let raw = config.raw().map_err(in_file)?;
+    let spec = raw
+        .sweep(
+            s.swept().map_err(in_file)?,
+            (s.from, s.to, s.points),
             Naming::Toml,
         )
-        .map_err(in_file),
-        None if json => print::pull_off_json(&input),
-        None => print::pull_off_table(&input).map(drop),
-    }
+        .map_err(in_file)?;
+    let out = Path::new(&s.out);
+    sweep::checked(&spec, out, (s.jobs, json), Naming::Toml).map_err(in_file)
 }
 
 #[cfg(test)]
@@ -290,6 +302,7 @@ mod tests {
     fn example_parses_to_the_graphene_case() {
         let config: Config = toml::from_str(EXAMPLE).unwrap();
         let input = config.input().unwrap();
+        assert_eq!(input.law, tabor_models::traction::LawSpec::Lj39);
         assert!((input.dimensionless.lambda_e - 10.0).abs() < 1e-9);
         assert!((input.dimensionless.rf_bar - 100.0).abs() < 1e-9);
     }

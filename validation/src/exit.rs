@@ -7,6 +7,7 @@
 //! | 2 | bad input: a value out of range, conflicting or missing parameters, a malformed file, an output path that cannot be written (checked before solving) |
 //! | 130 | interrupted by Ctrl-C (a sweep keeps the rows computed so far) |
 
+use tabor_models::app::AppError;
 use tabor_models::error::{ModelError, ParameterError};
 
 /// Exit code of a successful run.
@@ -58,15 +59,18 @@ impl JobError {
     }
 }
 
+impl From<AppError> for JobError {
+    fn from(e: AppError) -> Self {
+        match e {
+            AppError::Input(m) => Self::Input(m),
+            AppError::Parameter(p) => Self::Parameter(p),
+            AppError::Solver(m) => Self::Solver(m),
+        }
+    }
+}
+
 impl From<ModelError> for JobError {
     fn from(e: ModelError) -> Self {
-        match e {
-            ModelError::Parameter(p) => Self::Parameter(p),
-            // Out of the range where the model holds: bad input, not a failure.
-            e @ (ModelError::ContactAtEdge { .. } | ModelError::PeakBeforeStart { .. }) => {
-                Self::Input(e.to_string())
-            }
-            other => Self::Solver(other.to_string()),
-        }
+        AppError::from(e).into()
     }
 }

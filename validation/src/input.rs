@@ -1,10 +1,13 @@
 //! The parameters of a job as the user gave them (flags or TOML keys), the
 //! checks that they do not conflict, and messages that name them as written.
 
+use tabor_models::app::{Input, MacroJob, MacroSi, SweepSpec, Swept, DEFAULT_NU};
 use tabor_models::error::ParameterError;
+use tabor_models::jkr::MacroInput;
 use tabor_models::tabor::{Dimensionless, SiInput};
+use tabor_models::traction::{LawSpec, LawSpecError, LAW_SPELLINGS};
 
-use crate::run::{Input, JobError, Swept};
+use crate::exit::JobError;
 
 /// How the user wrote the parameters: command-line flags (`--lambda-e`,
 /// `--from`) or TOML keys (`lambda_e`, `sweep.from`).
@@ -20,17 +23,35 @@ pub enum Naming {
 const SWEEP_KEYS: &[&str] = &["parameter", "from", "to", "points", "out", "jobs"];
 /// Every other key the user can write, under its library name.
 const KEYS: &[&str] = &[
-    "lambda_e", "lambda_t", "lambda_p", "rf_bar", "et", "gamma", "rs", "rf", "z0", "t_pre", "p",
-    "nu", "alpha", "a_max", "h_max",
+    "lambda_e",
+    "lambda_t",
+    "lambda_p",
+    "rf_bar",
+    "et",
+    "gamma",
+    "rs",
+    "rf",
+    "z0",
+    "t_pre",
+    "p",
+    "nu",
+    "gamma_bar",
+    "t_pre_bar",
+    "p_bar",
+    "alpha",
+    "a_max",
+    "h_max",
+    "law",
 ];
 
 impl Naming {
     /// The user's name of the library's parameter `name` (`lambda_e` →
-    /// `--lambda-e` or `lambda_e`, `from` → `--from` or `sweep.from`);
-    /// other names are returned unchanged.
+    /// `--lambda-e` or `lambda_e`, `from` → `--from` or `sweep.from`,
+    /// `tolerance` → `--tol` or `tol`); other names are returned unchanged.
     pub fn key(self, name: &str) -> String {
+        let name = if name == "tolerance" { "tol" } else { name };
         let sweep = SWEEP_KEYS.contains(&name);
-        if !sweep && !KEYS.contains(&name) {
+        if !sweep && !KEYS.contains(&name) && name != "tol" {
             return name.to_string();
         }
         match self {
@@ -55,21 +76,58 @@ impl Naming {
             Self::Toml => format!("sweep.parameter = \"{}\"", swept.flag()),
         }
     }
-}
 
-/// A value as the messages of [`ParameterError`] show it: plain for zero,
-/// non-finite values and 1e-4 ≤ |v| < 1e15, in exponent notation otherwise.
-pub fn readable(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&v.abs()) {
-        format!("{v}")
-    } else {
-        format!("{v:e}")
+    /// The law spelled `text`.
+    ///
+    /// # Errors
+    /// [`JobError::Input`] naming the flag or key, the text and the
+    /// accepted spellings, or the law's parameter out of range.
+    pub fn law(self, text: &str) -> Result<LawSpec, JobError> {
+        let key = self.key("law");
+        text.parse().map_err(|e| {
+            JobError::Input(match e {
+                LawSpecError::Unknown(_) => {
+                    format!("{key} = {text:?} is not one of {LAW_SPELLINGS}")
+                }
+                LawSpecError::Parameter(p) => format!("{key} = {text:?}: {p}"),
+            })
+        })
     }
 }
 
-/// The physical parameters as given, each absent unless the user wrote it
-/// (SI values already converted from their units).
-#[derive(Clone, Copy, Debug, Default)]
+/// The first key of `keys` given a value.
+fn first(keys: &[(&'static str, Option<f64>)]) -> Option<&'static str> {
+    keys.iter().find(|(_, v)| v.is_some()).map(|(k, _)| *k)
+}
+
+/// Refuse SI and dimensionless keys given together, naming one of each
+/// and listing both sets; the first dimensionless key given, if any.
+fn exclusive(
+    si: &[(&'static str, Option<f64>)],
+    dimensionless: &[(&'static str, Option<f64>)],
+    naming: Naming,
+) -> Result<Option<&'static str>, JobError> {
+    let list = |keys: &[(&str, Option<f64>)]| {
+        keys.iter()
+            .map(|(k, _)| naming.key(k))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    if let (Some(s), Some(d)) = (first(si), first(dimensionless)) {
+        return Err(JobError::Input(format!(
+            "{} and {} cannot be combined: give either the SI input ({}) or the dimensionless one ({})",
+            naming.key(s),
+            naming.key(d),
+            list(si),
+            list(dimensionless)
+        )));
+    }
+    Ok(first(dimensionless))
+}
+
+/// The physical parameters of a micro job as given, each absent unless
+/// the user wrote it (SI values already converted from their units).
+#[derive(Clone, Debug, Default)]
 pub struct RawInput {
     /// λ_E.
     pub lambda_e: Option<f64>,
@@ -95,10 +153,9 @@ pub struct RawInput {
     pub p: Option<f64>,
     /// ν (default 0.165).
     pub nu: Option<f64>,
+    /// The law's spelling (default `lj-3-9`).
+    pub law: Option<String>,
 }
-
-/// Default Poisson ratio (graphene).
-pub const DEFAULT_NU: f64 = 0.165;
 
 impl RawInput {
     fn dimensionless_keys(&self) -> [(&'static str, Option<f64>); 4] {
@@ -122,75 +179,63 @@ impl RawInput {
         ]
     }
 
+    /// Refuse the swept parameter, or the SI input it replaces, given too.
+    fn check_swept(&self, swept: Swept, naming: Naming) -> Result<(), JobError> {
+        let given = |k: &str| {
+            self.dimensionless_keys()
+                .iter()
+                .chain(&self.si_keys())
+                .any(|(key, v)| *key == k && v.is_some())
+        };
+        match std::iter::once(swept.name())
+            .chain(swept.si_name())
+            .find(|k| given(k))
+        {
+            Some(key) => Err(JobError::Input(format!(
+                "{} and {} cannot be combined: the sweep sets {}",
+                naming.swept(swept),
+                naming.key(key),
+                swept.column()
+            ))),
+            None => Ok(()),
+        }
+    }
+
     /// The job input, for a sweep of `swept` if given (its λ then comes
     /// from the sweep and may not be given here).
     ///
     /// # Errors
-    /// [`JobError::Input`] for conflicting or missing parameters, a named
-    /// [`JobError::Parameter`] for a value out of range.
+    /// [`JobError::Input`] for conflicting or missing parameters or a bad
+    /// law, a named [`JobError::Parameter`] for a value out of range.
     pub fn resolve(&self, swept: Option<Swept>, naming: Naming) -> Result<Input, JobError> {
         let n = |k: &str| naming.key(k);
-        let list = |keys: &[(&str, Option<f64>)]| {
-            keys.iter()
-                .map(|(k, _)| n(k))
-                .collect::<Vec<_>>()
-                .join(", ")
+        let law = match &self.law {
+            Some(text) => naming.law(text)?,
+            None => LawSpec::default(),
         };
-        let first = |keys: &[(&'static str, Option<f64>)]| {
-            keys.iter().find(|(_, v)| v.is_some()).map(|(k, _)| *k)
-        };
-        let (dimensionless, si) = (self.dimensionless_keys(), self.si_keys());
-        if let (Some(s), Some(d)) = (first(&si), first(&dimensionless)) {
-            return Err(JobError::Input(format!(
-                "{} and {} cannot be combined: give either the SI input ({}) or the dimensionless one ({})",
-                n(s),
-                n(d),
-                list(&si),
-                list(&dimensionless)
-            )));
-        }
+        let dimensionless = exclusive(&self.si_keys(), &self.dimensionless_keys(), naming)?;
         if let Some(swept) = swept {
-            let (own, si_key) = match swept {
-                Swept::LambdaE => ("lambda_e", None),
-                Swept::LambdaT => ("lambda_t", Some("t_pre")),
-                Swept::LambdaP => ("lambda_p", Some("p")),
-            };
-            let given = |k: &str| {
-                dimensionless
-                    .iter()
-                    .chain(&si)
-                    .any(|(key, v)| *key == k && v.is_some())
-            };
-            for key in std::iter::once(own).chain(si_key) {
-                if given(key) {
-                    return Err(JobError::Input(format!(
-                        "{} and {} cannot be combined: the sweep sets {}",
-                        naming.swept(swept),
-                        n(key),
-                        swept.column()
-                    )));
-                }
-            }
+            self.check_swept(swept, naming)?;
         }
         let nu = self.nu.unwrap_or(DEFAULT_NU);
-        if let Some(d) = first(&dimensionless) {
-            let swept_e = swept == Some(Swept::LambdaE);
+        if let Some(d) = dimensionless {
             let need = |v: Option<f64>, key: &str| {
                 v.ok_or_else(|| JobError::Input(format!("{} is required with {}", n(key), n(d))))
             };
             let d = Dimensionless {
                 // The swept λ is set by the sweep; 1 stands in until then.
-                lambda_e: if swept_e {
-                    1.0
-                } else {
-                    need(self.lambda_e, "lambda_e")?
+                lambda_e: match swept {
+                    Some(Swept::LambdaE) => 1.0,
+                    _ => need(self.lambda_e, "lambda_e")?,
                 },
                 lambda_t: self.lambda_t.unwrap_or(f64::INFINITY),
                 lambda_p: self.lambda_p.unwrap_or(f64::INFINITY),
                 rf_bar: need(self.rf_bar, "rf_bar")?,
                 nu,
             };
-            return Input::from_dimensionless(d).map_err(|e| e.named(naming));
+            let input =
+                Input::from_dimensionless(d).map_err(|e| JobError::from(e).named(naming))?;
+            return Ok(input.with_law(law));
         }
         let alternative = if swept == Some(Swept::LambdaE) {
             format!("or give {}", n("rf_bar"))
@@ -210,91 +255,114 @@ impl RawInput {
             p: self.p.unwrap_or(0.0),
             nu,
         };
-        si.validate()
-            .map_err(|p| JobError::Parameter(naming.parameter(p)))?;
-        si.to_dimensionless()
-            .map_err(|p| JobError::Input(derived(&si, p, naming)))?;
-        Input::from_si(si)
+        let input = Input::from_si_named(si, &n).map_err(|e| JobError::from(e).named(naming))?;
+        Ok(input.with_law(law))
+    }
+
+    /// The sweep of `parameter` over `(from, to, points)` from these
+    /// parameters, checked before any solve.
+    ///
+    /// # Errors
+    /// As [`RawInput::resolve`], and for a bad range, named as the user wrote it.
+    pub fn sweep(
+        &self,
+        parameter: Swept,
+        (from, to, points): (f64, f64, usize),
+        naming: Naming,
+    ) -> Result<SweepSpec, JobError> {
+        let input = self.resolve(Some(parameter), naming)?;
+        let spec = SweepSpec {
+            base: input.dimensionless,
+            law: input.law,
+            parameter,
+            from,
+            to,
+            points,
+        };
+        tabor_models::app::check_points(points, &naming.key("points"))?;
+        spec.inputs().map_err(|e| JobError::from(e).named(naming))?;
+        Ok(spec)
     }
 }
 
-/// Reference SI values (the graphene example, with a pretension and a
-/// pressure) against which the input that pushed a derived λ out of range
-/// is picked.
-const REFERENCE: [(&str, f64); 7] = [
-    ("et", 340.0),
-    ("gamma", 0.2125),
-    ("rs", 400e-9),
-    ("rf", 2e-6),
-    ("z0", 1e-9),
-    ("t_pre", 0.1),
-    ("p", 1e4),
-];
+/// The parameters of a macro job as given: the dimensionless groups
+/// (`gamma_bar`, `t_pre_bar`, `p_bar`, `alpha`) or SI quantities.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RawMacro {
+    /// Γ = γ/Et.
+    pub gamma_bar: Option<f64>,
+    /// 𝒯_pre = T_pre/Et.
+    pub t_pre_bar: Option<f64>,
+    /// P = pR_s/Et.
+    pub p_bar: Option<f64>,
+    /// α = R_s/R_f.
+    pub alpha: Option<f64>,
+    /// Et, N/m.
+    pub et: Option<f64>,
+    /// γ, J/m².
+    pub gamma: Option<f64>,
+    /// R_s, m.
+    pub rs: Option<f64>,
+    /// R_f, m.
+    pub rf: Option<f64>,
+    /// T_pre, N/m.
+    pub t_pre: Option<f64>,
+    /// p, Pa.
+    pub p: Option<f64>,
+    /// ν (default 0.165).
+    pub nu: Option<f64>,
+}
 
-/// The message for a dimensionless parameter derived from valid SI input
-/// but out of range: its name, the inputs it comes from, and the one whose
-/// departure from the [`REFERENCE`] moves it furthest that way.
-fn derived(si: &SiInput, p: ParameterError, naming: Naming) -> String {
-    // Exponents of the inputs in (4.15)–(4.17) and 𝓡_f = R_f/√(z0 R_s).
-    let (name, powers): (&str, &[(&str, f64)]) = match p.name.as_str() {
-        "lambda_e" => (
-            "lambda_E",
-            &[("et", -0.5), ("gamma", 0.5), ("rs", 1.0), ("z0", -1.0)],
-        ),
-        "lambda_t" => (
-            "lambda_T",
-            &[("gamma", 1.0), ("rs", 1.0), ("t_pre", -1.0), ("z0", -1.0)],
-        ),
-        "lambda_p" => (
-            "lambda_p",
-            &[
-                ("et", -1.0 / 3.0),
-                ("gamma", 1.0),
-                ("rs", 1.0),
-                ("rf", -2.0 / 3.0),
-                ("z0", -1.0),
-                ("p", -2.0 / 3.0),
-            ],
-        ),
-        "rf_bar" => ("rf_bar", &[("rf", 1.0), ("z0", -0.5), ("rs", -0.5)]),
-        _ => return naming.parameter(p).to_string(),
-    };
-    let value = |key: &str| match key {
-        "et" => si.et,
-        "gamma" => si.gamma,
-        "rs" => si.rs,
-        "rf" => si.rf,
-        "z0" => si.z0,
-        "t_pre" => si.t_pre,
-        _ => si.p,
-    };
-    let reference = |key: &str| REFERENCE.iter().find(|r| r.0 == key).map_or(1.0, |r| r.1);
-    // Too large (or NaN) is pushed up by a positive contribution, too small by a negative one.
-    let up = p.value.is_nan() || p.value > 1.0;
-    let pushes = |(key, power): &(&str, f64)| {
-        let c = power * (value(key) / reference(key)).ln();
-        if up {
-            c
-        } else {
-            -c
+impl RawMacro {
+    /// The macro job.
+    ///
+    /// # Errors
+    /// [`JobError::Input`] for conflicting or missing parameters, a named
+    /// [`JobError::Parameter`] for a value out of range.
+    pub fn resolve(&self, naming: Naming) -> Result<MacroJob, JobError> {
+        let n = |k: &str| naming.key(k);
+        let named = |e: tabor_models::app::AppError| JobError::from(e).named(naming);
+        let dimensionless = [
+            ("gamma_bar", self.gamma_bar),
+            ("alpha", self.alpha),
+            ("t_pre_bar", self.t_pre_bar),
+            ("p_bar", self.p_bar),
+        ];
+        let si = [
+            ("et", self.et),
+            ("gamma", self.gamma),
+            ("rs", self.rs),
+            ("rf", self.rf),
+            ("t_pre", self.t_pre),
+            ("p", self.p),
+        ];
+        let nu = self.nu.unwrap_or(DEFAULT_NU);
+        if let Some(d) = exclusive(&si, &dimensionless, naming)? {
+            let need = |v: Option<f64>, key: &str| {
+                v.ok_or_else(|| JobError::Input(format!("{} is required with {}", n(key), n(d))))
+            };
+            let input = MacroInput {
+                gamma: need(self.gamma_bar, "gamma_bar")?,
+                t_pre: self.t_pre_bar.unwrap_or(0.0),
+                pressure: self.p_bar.unwrap_or(0.0),
+                alpha: need(self.alpha, "alpha")?,
+                nu,
+            };
+            return MacroJob::from_dimensionless(input).map_err(named);
         }
-    };
-    let culprit = powers
-        .iter()
-        .max_by(|a, b| pushes(a).total_cmp(&pushes(b)))
-        .map_or("", |(k, _)| *k);
-    let from = powers
-        .iter()
-        .map(|(k, _)| naming.key(k))
-        .collect::<Vec<_>>()
-        .join(", ");
-    let message = ParameterError {
-        name: format!("{name} (derived from {from})"),
-        ..p
-    };
-    format!(
-        "{message}; check {} = {}",
-        naming.key(culprit),
-        readable(value(culprit))
-    )
+        let alternative = format!("or give {} and {}", n("gamma_bar"), n("alpha"));
+        let need = |v: Option<f64>, key: &str| {
+            v.ok_or_else(|| JobError::Input(format!("{} is required ({alternative})", n(key))))
+        };
+        let si = MacroSi {
+            et: need(self.et, "et")?,
+            gamma: need(self.gamma, "gamma")?,
+            rs: need(self.rs, "rs")?,
+            rf: need(self.rf, "rf")?,
+            t_pre: self.t_pre.unwrap_or(0.0),
+            p: self.p.unwrap_or(0.0),
+            nu,
+        };
+        MacroJob::from_si_named(si, &n).map_err(named)
+    }
 }

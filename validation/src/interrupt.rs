@@ -1,16 +1,19 @@
 //! Ctrl-C: one handler for the process.
 //!
 //! While a job that can stop early runs (a sweep, a reproduction: inside a
-//! [`Stoppable`]), Ctrl-C only raises [`flag`], and the job stops after its
-//! current points, keeps what it computed and reports
-//! [`JobError::Interrupted`](crate::run::JobError::Interrupted) (exit 130).
+//! [`Stoppable`]), Ctrl-C only cancels [`token`], and the job stops after
+//! its current points, keeps what it computed and reports
+//! [`JobError::Interrupted`](crate::exit::JobError::Interrupted) (exit 130).
 //! Otherwise (a single pull-off, a curve) the process removes its
 //! uncommitted output temporaries and exits with 130 at once.
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::LazyLock;
 
-/// Raised by Ctrl-C.
-static STOP: AtomicBool = AtomicBool::new(false);
+use tabor_models::app::Cancel;
+
+/// Cancelled by Ctrl-C.
+static STOP: LazyLock<Cancel> = LazyLock::new(Cancel::new);
 /// Stoppable jobs running.
 static STOPPABLE: AtomicUsize = AtomicUsize::new(0);
 
@@ -20,7 +23,7 @@ pub fn install() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         let _ = ctrlc::set_handler(|| {
-            STOP.store(true, Ordering::SeqCst);
+            STOP.cancel();
             if STOPPABLE.load(Ordering::SeqCst) == 0 {
                 crate::output::remove_open();
                 std::process::exit(i32::from(crate::exit::INTERRUPTED));
@@ -29,14 +32,14 @@ pub fn install() {
     });
 }
 
-/// The flag Ctrl-C raises.
-pub fn flag() -> &'static AtomicBool {
+/// The token Ctrl-C cancels.
+pub fn token() -> &'static Cancel {
     &STOP
 }
 
 /// Whether Ctrl-C was pressed since the current [`Stoppable`] began.
 pub fn requested() -> bool {
-    STOP.load(Ordering::SeqCst)
+    STOP.is_cancelled()
 }
 
 /// A job that stops early on Ctrl-C, while this value lives.
@@ -47,7 +50,7 @@ impl Stoppable {
     pub fn begin() -> Self {
         install();
         STOPPABLE.fetch_add(1, Ordering::SeqCst);
-        STOP.store(false, Ordering::SeqCst);
+        STOP.reset();
         Self(())
     }
 }

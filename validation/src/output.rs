@@ -14,7 +14,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-use crate::run::JobError;
+use crate::exit::JobError;
 
 /// Temporaries not yet committed or removed, for the Ctrl-C handler.
 static OPEN: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());

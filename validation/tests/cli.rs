@@ -84,7 +84,14 @@ fn every_command_prints_json() {
         ),
         (
             vec![
-                "macro", "--gamma", "0.05", "--t-pre", "0.01", "--alpha", "0.1", "--json",
+                "macro",
+                "--gamma-bar",
+                "0.05",
+                "--t-pre-bar",
+                "0.01",
+                "--alpha",
+                "0.1",
+                "--json",
             ],
             "F_c",
         ),

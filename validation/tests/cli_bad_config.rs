@@ -84,6 +84,14 @@ fn configuration_file_corpus() {
             "tol = 0.5 is outside [1e-10, 1e-2]",
         ),
         (
+            format!("{dimensionless}law = \"hertz\"\n"),
+            "law = \"hertz\" is not one of lj-3-9, lj:N,M, morse:RANGE",
+        ),
+        (
+            format!("{only_rf}law = \"morse:0\"\n{e}"),
+            "law = \"morse:0\": range = 0 is outside (0, inf)",
+        ),
+        (
             format!("{only_rf}tol = 1e-8\n{e}"),
             "tol and [sweep] cannot be combined",
         ),

@@ -55,7 +55,7 @@ fn command_line_corpus() {
         args(&head, extra)
     };
     let macro_ =
-        |extra: &[&'static str]| args(&["macro", "--gamma", "0.05", "--alpha", "0.1"], extra);
+        |extra: &[&'static str]| args(&["macro", "--gamma-bar", "0.05", "--alpha", "0.1"], extra);
     let cases: Vec<(Vec<&str>, &str)> = vec![
         // Values out of range, under the flag's name.
         (
@@ -331,22 +331,61 @@ fn command_line_corpus() {
         ),
         (d("curve", &[]), "--out <OUT>"),
         (
-            vec!["macro", "--gamma", "-1", "--alpha", "0.1"],
-            "--gamma = -1 is outside (0, inf)",
+            vec!["macro", "--gamma-bar", "-1", "--alpha", "0.1"],
+            "--gamma-bar = -1 is outside (0, inf)",
         ),
         (
-            vec!["macro", "--gamma", "0.05", "--alpha", "0"],
+            vec!["macro", "--gamma-bar", "0.05", "--alpha", "0"],
             "--alpha = 0 is outside",
         ),
         (
-            macro_(&["--t-pre", "-1"]),
-            "--t-pre = -1 is outside [0, inf)",
+            macro_(&["--t-pre-bar", "-1"]),
+            "--t-pre-bar = -1 is outside [0, inf)",
         ),
-        (macro_(&["--p", "-1"]), "--p = -1 is outside [0, inf)"),
+        (
+            macro_(&["--p-bar", "-1"]),
+            "--p-bar = -1 is outside [0, inf)",
+        ),
         (macro_(&["--nu", "0.6"]), "--nu = 0.6 is outside (-1, 0.5)"),
         (macro_(&["--a-max", "-1"]), "--a-max = -1 is outside"),
         (macro_(&["--a-max", "-inf"]), "--a-max = -inf is outside"),
-        (vec!["macro", "--alpha", "0.1"], "--gamma <GAMMA>"),
+        (
+            vec!["macro", "--alpha", "0.1"],
+            "--gamma-bar is required with --alpha",
+        ),
+        // One name, one quantity: SI and dimensionless macro input do not mix.
+        (
+            macro_(&["--gamma", "0.2"]),
+            "--gamma and --gamma-bar cannot be combined",
+        ),
+        (
+            macro_(&["--t-pre", "0.1"]),
+            "--t-pre and --gamma-bar cannot be combined",
+        ),
+        (
+            vec!["macro", "--et", "340", "--gamma", "0.2", "--rs", "4e-7"],
+            "--rf is required (or give --gamma-bar and --alpha)",
+        ),
+        (
+            vec![
+                "macro", "--et", "340", "--gamma", "-0.2", "--rs", "4e-7", "--rf", "2e-6",
+            ],
+            "--gamma = -0.2 is outside (0, inf)",
+        ),
+        (vec!["macro", "--z0", "1e-9"], "unexpected argument '--z0'"),
+        // Laws: the flag, the text and the accepted spellings.
+        (
+            d("pulloff", &["--law", "hertz"]),
+            "--law = \"hertz\" is not one of lj-3-9, lj:N,M, morse:RANGE",
+        ),
+        (
+            d("curve", &["--law", "lj:9,3", "--out", csv]),
+            "--law = \"lj:9,3\": ",
+        ),
+        (
+            d("bradley", &["--law", "morse:-1"]),
+            "--law = \"morse:-1\": range = -1 is outside (0, inf)",
+        ),
         // Malformed command lines (clap's message, on one line).
         (
             vec!["pulloff", "--lambda-e", "abc", "--rf-bar", "100"],

@@ -156,7 +156,15 @@ fn finished_outputs_replace_existing_files_and_leave_no_temporary() {
             "H,F,stable",
         ),
         (
-            vec!["macro", "--gamma", "0.05", "--alpha", "0.1", "--out", &m],
+            vec![
+                "macro",
+                "--gamma-bar",
+                "0.05",
+                "--alpha",
+                "0.1",
+                "--out",
+                &m,
+            ],
             "m.csv",
             "A,Delta,F,stable",
         ),

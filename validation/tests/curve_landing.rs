@@ -6,8 +6,8 @@ mod common;
 
 use approx::{assert_abs_diff_eq, assert_relative_eq};
 use common::{scratch, tabor};
+use tabor_models::app::{Cancel, Curve, Ended, Input};
 use tabor_models::tabor::Dimensionless;
-use tabor_validation::run::{curve, Curve, Ended, Input};
 
 fn input() -> Input {
     Input::from_dimensionless(Dimensionless {
@@ -18,6 +18,11 @@ fn input() -> Input {
         nu: 0.165,
     })
     .unwrap()
+}
+
+/// The curve of [`input`] up to `h_max`, neither cancelled nor watched.
+fn curve(h_max: Option<f64>) -> Curve {
+    tabor_models::app::curve(&input(), h_max, &Cancel::new(), &mut |_| ()).unwrap()
 }
 
 /// The value at `x` of the polynomial through `points`.
@@ -40,7 +45,7 @@ fn lagrange(points: &[(f64, f64)], x: f64) -> f64 {
 /// linearly between the two neighbours to within the interpolation's own
 /// error (F is convex here: 2.4e-3 at H = 20), by the cubic through four to 1e-4.
 fn check_landing(h_max: f64, whole: &Curve) {
-    let landed = curve(&input(), Some(h_max)).unwrap();
+    let landed = curve(Some(h_max));
     assert_eq!(landed.ended, Ended::ReachedHMax);
     let last = *landed.points.last().unwrap();
     assert_abs_diff_eq!(last.h, h_max, epsilon = 1e-12);
@@ -65,7 +70,7 @@ fn check_landing(h_max: f64, whole: &Curve) {
 
 #[test]
 fn lands_on_h_max() {
-    let whole = curve(&input(), None).unwrap();
+    let whole = curve(None);
     assert_eq!(whole.ended, Ended::DefaultEnd);
     check_landing(0.0, &whole);
     check_landing(20.0, &whole);

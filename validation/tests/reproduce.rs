@@ -39,7 +39,9 @@ fn fig8b_lambda_and_force_of_the_experiments() {
 #[test]
 fn fig8a_first_points_of_two_files() {
     for k in [0, 5] {
-        let mut spec = pulloff_table::specs("8a").unwrap().remove(k);
+        let mut spec = pulloff_table::specs(tabor_validation::reproduce::part::TableFigure::Fig8a)
+            .unwrap()
+            .remove(k);
         spec.inputs.truncate(3);
         spec.x.truncate(3);
         spec.theirs.truncate(3);

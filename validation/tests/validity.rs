@@ -6,10 +6,10 @@ mod common;
 use approx::assert_relative_eq;
 use common::tabor;
 use tabor_framework::prelude::*;
+use tabor_models::app::{graphene_example, pull_off, Input};
 use tabor_models::micro::{MicroProblem, DEFAULT_SPACING};
 use tabor_models::tabor::SiInput;
 use tabor_models::traction::Lj39;
-use tabor_validation::run::{graphene_example, pull_off, Input};
 
 /// Graphene over the example's hole with pretension `t_pre` and pressure `p`.
 fn graphene(t_pre: f64, p: f64) -> SiInput {

@@ -35,11 +35,12 @@ impl MacroInput {
     /// Validate every field.
     ///
     /// # Errors
-    /// [`ParameterError`] naming the field.
+    /// [`ParameterError`] naming the field by its barred name (`gamma_bar`,
+    /// `t_pre_bar`, `p_bar`, as the dimensionless groups of (3.13)).
     pub fn validate(&self) -> Result<(), ParameterError> {
-        check_positive("gamma", self.gamma)?;
-        check_non_negative("t_pre", self.t_pre)?;
-        check_non_negative("p", self.pressure)?;
+        check_positive("gamma_bar", self.gamma)?;
+        check_non_negative("t_pre_bar", self.t_pre)?;
+        check_non_negative("p_bar", self.pressure)?;
         check_open("alpha", self.alpha, 0.0, 10.0 + f64::EPSILON)?;
         check_nu(self.nu)?;
         Ok(())
@@ -77,7 +78,8 @@ pub struct MacroPoint {
     /// Force 𝓕 (3.18).
     #[serde(rename = "F")]
     pub f: f64,
-    /// Stable under force control (A ≥ A_c).
+    /// Stable under force control (A ≥ A_c), written 1 or 0.
+    #[serde(serialize_with = "crate::digit::as_digit")]
     pub stable: bool,
 }
 

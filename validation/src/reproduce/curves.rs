@@ -29,10 +29,10 @@
 //!   2e-3 of A_max), interpolated at their Δ̄: 1e-4 absolute (their bvp5c at
 //!   RelTol 1e-9; the interpolation dominates).
 
-use std::io::Write;
 use std::path::Path;
 
 use tabor_framework::prelude::Scheme;
+use tabor_models::app::CurvePoint;
 use tabor_models::bradley::rigid_force;
 use tabor_models::jkr::{MacroInput, MacroProblem};
 use tabor_models::micro::{MicroProblem, DEFAULT_SPACING};
@@ -40,9 +40,9 @@ use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::Lj39;
 
 use super::report::Row;
+use crate::exit::JobError;
 use crate::plot::{line_plot, Axes, Series, Style};
 use crate::reference::Table;
-use crate::run::JobError;
 
 /// Start of the compared window, as a fraction of their pull-off H.
 pub const PEAK_WINDOW: f64 = 0.8;
@@ -198,16 +198,14 @@ impl MicroCurve {
     /// Write `H,F,stable` (ours) as CSV.
     ///
     /// # Errors
-    /// [`JobError::Output`].
+    /// [`JobError`] for an unwritable file.
     pub fn write_csv(&self, dir: &Path) -> Result<(), JobError> {
         let path = dir.join(self.file.replacen("_FH_", "_tabor_FH_", 1));
-        let fail = |e: std::io::Error| JobError::Output(format!("{}: {e}", path.display()));
-        let mut w = std::io::BufWriter::new(std::fs::File::create(&path).map_err(fail)?);
-        writeln!(w, "H,F,stable").map_err(fail)?;
-        for p in &self.ours {
-            writeln!(w, "{:.10e},{:.12e},{}", p.0, p.1, u8::from(p.2)).map_err(fail)?;
-        }
-        Ok(())
+        let rows = self
+            .ours
+            .iter()
+            .map(|&(h, f, stable)| CurvePoint { h, f, stable });
+        crate::output::write_csv(&path, rows)
     }
 
     /// Our branch as plot series (solid stable runs, dashed unstable ones)

@@ -8,15 +8,14 @@
 //! must be at least theirs (and within 1e-3); A_c is the sampled argument, so
 //! ours must lie within one step of their log-spaced A grid.
 
-use std::io::Write;
 use std::path::Path;
 
 use tabor_models::jkr::{MacroInput, MacroProblem, MacroPullOff};
 
 use super::report::Row;
+use crate::exit::JobError;
 use crate::plot::{line_plot, Axes, Series, Style};
 use crate::reference::Table;
-use crate::run::JobError;
 
 /// Curve tolerance (see the module docs).
 pub const CURVE_TOL: f64 = 1e-6;
@@ -178,24 +177,35 @@ pub fn case(row: &[f64; 7]) -> Result<Case, JobError> {
     })
 }
 
+/// One CSV row of a Fig 3 case: ours and the authors' at their A.
+#[derive(serde::Serialize)]
+struct CaseRow {
+    #[serde(rename = "A")]
+    a: f64,
+    #[serde(rename = "Delta_bar")]
+    delta_bar: f64,
+    #[serde(rename = "F")]
+    f: f64,
+    #[serde(rename = "Delta_bar_authors")]
+    delta_bar_authors: f64,
+    #[serde(rename = "F_authors")]
+    f_authors: f64,
+}
+
 /// Write one case's curve as CSV.
 ///
 /// # Errors
-/// [`JobError::Output`].
+/// [`JobError`] for an unwritable file.
 pub fn write_case(dir: &Path, case: &Case) -> Result<(), JobError> {
     let path = dir.join(case.file.replace("fig3_macro_", "fig3_tabor_"));
-    let fail = |e: std::io::Error| JobError::Output(format!("{}: {e}", path.display()));
-    let mut w = std::io::BufWriter::new(std::fs::File::create(&path).map_err(fail)?);
-    writeln!(w, "A,Delta_bar,F,Delta_bar_authors,F_authors").map_err(fail)?;
-    for p in &case.points {
-        writeln!(
-            w,
-            "{:.10e},{:.10e},{:.10e},{:.10e},{:.10e}",
-            p[0], p[1], p[2], p[3], p[4]
-        )
-        .map_err(fail)?;
-    }
-    Ok(())
+    let rows = case.points.iter().map(|p| CaseRow {
+        a: p[0],
+        delta_bar: p[1],
+        f: p[2],
+        delta_bar_authors: p[3],
+        f_authors: p[4],
+    });
+    crate::output::write_csv(&path, rows)
 }
 
 /// The panels of Fig 3 (pairs F–Δ̄ and F–A), with the runs each shows.

@@ -14,7 +14,6 @@
 //! * U_ad/(πγa²) with the interpolated radius: 2 % (it inherits a²);
 //! * gap at the centre: 1e-3 absolute.
 
-use std::io::Write;
 use std::path::Path;
 
 use tabor_framework::prelude::Scheme;
@@ -23,9 +22,9 @@ use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::{Lj39, TractionLaw};
 
 use super::report::Row;
+use crate::exit::JobError;
 use crate::plot::{line_plot, Axes, Series, Style};
 use crate::reference::Table;
-use crate::run::JobError;
 
 /// a_* = √(z0 R_s) in nm for the dimensional example.
 const A_STAR_NM: f64 = 20.0;
@@ -176,31 +175,38 @@ pub fn rows(states: &[State]) -> Result<Vec<Row>, JobError> {
     Ok(rows)
 }
 
+/// One CSV row of the pull-off profiles (lengths in nm of the dimensional example).
+#[derive(serde::Serialize)]
+struct ProfileRow {
+    #[serde(rename = "lambda_E")]
+    lambda_e: f64,
+    #[serde(rename = "R")]
+    r: f64,
+    r_nm: f64,
+    #[serde(rename = "W_nm")]
+    w_nm: f64,
+    #[serde(rename = "G_nm")]
+    g_nm: f64,
+    #[serde(rename = "ULJ_over_gamma")]
+    u_over_gamma: f64,
+}
+
 /// Write the profiles (CSV) and the four panels (SVG).
 ///
 /// # Errors
 /// [`JobError`] for unreadable reference data or unwritable output.
 pub fn write(dir: &Path, states: &[State]) -> Result<(), JobError> {
-    let path = dir.join("fig5_tabor_pulloff_profiles.csv");
-    let fail = |e: std::io::Error| JobError::Output(format!("{}: {e}", path.display()));
-    let mut w = std::io::BufWriter::new(std::fs::File::create(&path).map_err(fail)?);
-    writeln!(w, "lambda_E,R,r_nm,W_nm,G_nm,ULJ_over_gamma").map_err(fail)?;
-    for s in states {
-        for p in &s.profile {
-            writeln!(
-                w,
-                "{},{:.8e},{:.8e},{:.10e},{:.10e},{:.10e}",
-                s.lambda_e,
-                p[0],
-                p[0] * A_STAR_NM,
-                p[1],
-                p[2],
-                p[3]
-            )
-            .map_err(fail)?;
-        }
-    }
-    drop(w);
+    let rows = states.iter().flat_map(|s| {
+        s.profile.iter().map(|p| ProfileRow {
+            lambda_e: s.lambda_e,
+            r: p[0],
+            r_nm: p[0] * A_STAR_NM,
+            w_nm: p[1],
+            g_nm: p[2],
+            u_over_gamma: p[3],
+        })
+    });
+    crate::output::write_csv(&dir.join("fig5_tabor_pulloff_profiles.csv"), rows)?;
     let theirs = Table::read("fig5_pulloff_profiles_Rf_100.csv").map_err(JobError::Input)?;
     let r_nm = theirs.column("r_nm").map_err(JobError::Input)?;
     let mut panels: [Vec<Series>; 3] = Default::default();

@@ -18,9 +18,9 @@ use std::path::Path;
 
 use super::pulloff_table::Reproduced;
 use super::report::Row;
+use crate::exit::JobError;
 use crate::plot::{line_plot, Axes, Series, Style};
 use crate::reference::Table;
-use crate::run::JobError;
 
 /// z0 in m.
 const Z0: f64 = 1e-9;

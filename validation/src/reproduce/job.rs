@@ -2,9 +2,11 @@
 
 use std::path::Path;
 
+use super::part::{CurveFigure, Part, TableFigure};
+use super::{fig3, fig5, fig8b, force_curves, pulloff_tables, table_panels, Progress, Row};
+use crate::exit::JobError;
 use crate::interrupt;
 use crate::output::check_dir;
-use crate::run::JobError;
 
 /// A reproducible figure.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -26,15 +28,76 @@ pub enum Figure {
 }
 
 impl Figure {
-    fn parts(self) -> Vec<&'static str> {
+    /// Its parts, in the order they run.
+    fn parts(self) -> Vec<Part> {
+        use {CurveFigure as C, Part::*, TableFigure as T};
         match self {
-            Figure::Fig3 => vec!["3"],
-            Figure::Fig4 => vec!["4a", "4"],
-            Figure::Fig5 => vec!["5"],
-            Figure::Fig6 => vec!["6a", "6"],
-            Figure::Fig7 => vec!["7"],
-            Figure::Fig8 => vec!["8a"],
-            Figure::All => vec!["3", "4a", "4", "5", "6a", "6", "7", "8a"],
+            Figure::Fig3 => vec![Macro],
+            Figure::Fig4 => vec![Table(T::Fig4a), Curves(C::Fig4)],
+            Figure::Fig5 => vec![Profiles],
+            Figure::Fig6 => vec![Table(T::Fig6a), Curves(C::Fig6)],
+            Figure::Fig7 => vec![Table(T::Fig7)],
+            Figure::Fig8 => vec![Table(T::Fig8a)],
+            Figure::All => [Figure::Fig3, Figure::Fig4, Figure::Fig5, Figure::Fig6]
+                .into_iter()
+                .chain([Figure::Fig7, Figure::Fig8])
+                .flat_map(Figure::parts)
+                .collect(),
+        }
+    }
+}
+
+/// Fig 3: every run of the summary, its CSV and the panels.
+fn macro_part(dir: &Path, progress: &Progress) -> Result<Vec<Row>, JobError> {
+    let summary = fig3::summary()?;
+    progress.bar.inc_length(summary.len() as u64);
+    let mut cases = Vec::new();
+    for row in &summary {
+        let case = fig3::case(row)?;
+        fig3::write_case(dir, &case)?;
+        cases.push(case);
+        if !progress.tick() {
+            break;
+        }
+    }
+    fig3::write_panels(dir, &cases)?;
+    Ok(cases.iter().flat_map(|c| c.rows()).collect())
+}
+
+/// Fig 5: the pull-off states at λ_E = 1, 10, 100.
+fn profiles_part(dir: &Path, progress: &Progress) -> Result<Vec<Row>, JobError> {
+    progress.bar.inc_length(3);
+    let states = [1.0, 10.0, 100.0]
+        .iter()
+        .map(|&le| {
+            let s = fig5::state(le);
+            progress.tick();
+            s
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    fig5::write(dir, &states)?;
+    fig5::rows(&states)
+}
+
+/// The rows of one part.
+fn part_rows(
+    part: Part,
+    dir: &Path,
+    jobs: usize,
+    progress: &Progress,
+) -> Result<Vec<Row>, JobError> {
+    match part {
+        Part::Macro => macro_part(dir, progress),
+        Part::Profiles => profiles_part(dir, progress),
+        Part::Curves(figure) => force_curves(figure, dir, jobs, progress),
+        Part::Table(figure) => {
+            let done = pulloff_tables(figure, dir, jobs, progress)?;
+            table_panels(figure, dir, &done)?;
+            let mut rows: Vec<Row> = done.iter().map(|r| r.row()).collect();
+            if figure == TableFigure::Fig8a {
+                rows.extend(fig8b::reproduce(dir, &done)?);
+            }
+            Ok(rows)
         }
     }
 }
@@ -48,59 +111,22 @@ impl Figure {
 /// [`JobError::Input`] if `dir` cannot be created or written (before any
 /// solve); [`JobError`] for unreadable data, a failed solve, a failing
 /// comparison or an interruption.
-pub fn reproduce_job(figure: Figure, dir: &Path, jobs: usize, json: bool) -> Result<(), JobError> {
-    use crate::reproduce::{fig3, force_curves, pulloff_tables, table_panels, Progress};
+pub fn run(figure: Figure, dir: &Path, jobs: usize, json: bool) -> Result<(), JobError> {
     let started = std::time::Instant::now();
     check_dir(dir, None)?;
     let _stoppable = interrupt::Stoppable::begin();
     let bar = indicatif::ProgressBar::new(0);
     let progress = Progress {
         bar: &bar,
-        stop: interrupt::flag(),
+        stop: interrupt::token(),
     };
     let mut rows = Vec::new();
     for part in figure.parts() {
-        if part == "3" {
-            let summary = fig3::summary()?;
-            bar.inc_length(summary.len() as u64);
-            let mut cases = Vec::new();
-            for row in &summary {
-                let case = fig3::case(row)?;
-                fig3::write_case(dir, &case)?;
-                cases.push(case);
-                if !progress.tick() {
-                    break;
-                }
-            }
-            fig3::write_panels(dir, &cases)?;
-            rows.extend(cases.iter().flat_map(|c| c.rows()));
-        } else if part == "5" {
-            use crate::reproduce::fig5;
-            bar.inc_length(3);
-            let states = [1.0, 10.0, 100.0]
-                .iter()
-                .map(|&le| {
-                    let s = fig5::state(le);
-                    progress.tick();
-                    s
-                })
-                .collect::<Result<Vec<_>, _>>()?;
-            fig5::write(dir, &states)?;
-            rows.extend(fig5::rows(&states)?);
-        } else if part == "4" || part == "6" {
-            rows.extend(force_curves(part, dir, jobs, &progress)?);
-        } else {
-            let done = pulloff_tables(part, dir, jobs, &progress)?;
-            table_panels(part, dir, &done)?;
-            rows.extend(done.iter().map(|r| r.row()));
-            if part == "8a" {
-                rows.extend(crate::reproduce::fig8b::reproduce(dir, &done)?);
-            }
-        }
+        rows.extend(part_rows(part, dir, jobs, &progress)?);
     }
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
-    crate::reproduce::write_report(dir, &rows, seconds)?;
+    super::write_report(dir, &rows, seconds)?;
     let failed = rows.iter().filter(|r| !r.pass).count();
     let report = dir.join("report.md").display().to_string();
     if json {

@@ -31,7 +31,6 @@
 //! deeper; the authors' "first decrease" then returns their first step) are
 //! counted in the report instead of compared.
 
-use std::io::Write;
 use std::path::Path;
 
 use tabor_framework::prelude::Scheme;
@@ -40,10 +39,11 @@ use tabor_models::micro::{sweep, SweepPoint, DEFAULT_SPACING};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::Lj39;
 
+use super::part::TableFigure;
 use super::report::Row;
+use crate::exit::JobError;
 use crate::plot::{line_plot, Axes, Series, Style};
 use crate::reference::{reference_dir, Table};
-use crate::run::JobError;
 
 /// Fig 8a tolerance: 0.2 % plus the sampling loss of their H step of 0.02
 /// at the sharpest (Bradley) peak, |F''| ΔH²/8 = 32 · 0.02²/8 = 1.6e-3 of
@@ -56,8 +56,8 @@ const NU: f64 = 0.165;
 /// One reference file to reproduce.
 #[derive(Clone, Debug)]
 pub struct Spec {
-    /// Figure label (`4a`, `6a`, `7`, `8a`).
-    pub figure: &'static str,
+    /// The figure.
+    pub figure: TableFigure,
     /// Reference file name.
     pub file: String,
     /// Name of the plotted x quantity.
@@ -133,77 +133,87 @@ fn column(table: &Table, file: &str, name: &str) -> Result<Vec<f64>, JobError> {
         .map_err(|e| JobError::Input(format!("{file}: {e}")))
 }
 
-/// The specs of one figure (`4a`, `6a`, `7` or `8a`).
+/// What a reference file of `figure` gives: the plotted x (and its name),
+/// the inputs of its points, and which are valid (1) for comparison.
+type Columns = (&'static str, Vec<f64>, Vec<Dimensionless>, Vec<f64>);
+
+/// The columns of `file` (a table of `figure`, membrane radius `rf`).
+fn columns(figure: TableFigure, file: &str, table: &Table, rf: f64) -> Result<Columns, JobError> {
+    let inf = f64::INFINITY;
+    let col = |name: &str| column(table, file, name);
+    Ok(match figure {
+        TableFigure::Fig4a => {
+            let le = col("lambda_E")?;
+            let inputs = le.iter().map(|&l| input(l, inf, inf, rf)).collect();
+            ("lambda_E", le, inputs, col("valid")?)
+        }
+        // One sub-parameter varied, λ_E from the file name.
+        TableFigure::Fig6a => {
+            let le = name_value(file, "lambdaE")?;
+            let x = col("lambda_T")?;
+            let inputs = x.iter().map(|&v| input(le, v, inf, rf)).collect();
+            let n = x.len();
+            ("lambda_T", x, inputs, vec![1.0; n])
+        }
+        TableFigure::Fig7 => {
+            let le = name_value(file, "lambdaE")?;
+            let x = col("lambda_p")?;
+            let inputs = x.iter().map(|&v| input(le, inf, v, rf)).collect();
+            let n = x.len();
+            ("lambda_p", x, inputs, vec![1.0; n])
+        }
+        TableFigure::Fig8a => {
+            let (le, lt, lp) = (col("lambda_E")?, col("lambda_T")?, col("lambda_p")?);
+            let inputs = (0..le.len())
+                .map(|k| input(le[k], lt[k], lp[k], rf))
+                .collect();
+            let n = le.len();
+            ("lambda", col("lambda")?, inputs, vec![1.0; n])
+        }
+    })
+}
+
+/// The relative tolerance on F_c of a file of `figure` at 𝓡_f = `rf`
+/// (see the module docs).
+fn tolerance(figure: TableFigure, rf: f64) -> f64 {
+    match (figure, rf >= 500.0) {
+        (TableFigure::Fig4a, false) => 5e-4,
+        (TableFigure::Fig4a, true) => 3e-3,
+        (TableFigure::Fig6a | TableFigure::Fig7, false) => 2e-3,
+        (TableFigure::Fig6a | TableFigure::Fig7, true) => 1e-2,
+        (TableFigure::Fig8a, _) => FIG8_TOL,
+    }
+}
+
+/// The authors' number of grid intervals n (METHOD_NOTES §3): 6000
+/// (𝓡_f = 20, 100) and 10000 (500) in Fig 4a, the script's 14000 in Fig 6a
+/// except 5000 at 𝓡_f = 500, 5000 in Figs 7, 8.
+fn intervals(figure: TableFigure, rf: f64) -> f64 {
+    match (figure, rf >= 500.0) {
+        (TableFigure::Fig4a, false) => 6000.0,
+        (TableFigure::Fig4a, true) => 10000.0,
+        (TableFigure::Fig6a, false) => 14000.0,
+        _ => 5000.0,
+    }
+}
+
+/// The specs of one figure.
 ///
 /// # Errors
 /// [`JobError::Input`] for unreadable or unexpected reference files.
-pub fn specs(figure: &'static str) -> Result<Vec<Spec>, JobError> {
-    let inf = f64::INFINITY;
-    let prefix = match figure {
-        "4a" => "fig4a_Fc_vs_lambdaE",
-        "6a" => "fig6a_Fc_vs_lambdaT",
-        "7" => "fig7_Fc_vs_lambdap",
-        _ => "fig8a_Fc_vs_lambda_",
-    };
-    files(prefix)?
+pub fn specs(figure: TableFigure) -> Result<Vec<Spec>, JobError> {
+    files(figure.prefix())?
         .into_iter()
         .map(|file| {
             let table = read(&file)?;
             let rf = name_value(&file, "Rf")?;
             let theirs = column(&table, &file, "F_c")?;
-            let (x_name, x, inputs, tolerance, valid) = match figure {
-                "4a" => {
-                    let le = column(&table, &file, "lambda_E")?;
-                    let valid = column(&table, &file, "valid")?;
-                    let inputs = le.iter().map(|&l| input(l, inf, inf, rf)).collect();
-                    let tol = if rf >= 500.0 { 3e-3 } else { 5e-4 };
-                    ("lambda_E", le, inputs, tol, valid)
-                }
-                // One sub-parameter varied, λ_E from the file name.
-                "6a" | "7" => {
-                    let le = name_value(&file, "lambdaE")?;
-                    let name = if figure == "6a" {
-                        "lambda_T"
-                    } else {
-                        "lambda_p"
-                    };
-                    let x = column(&table, &file, name)?;
-                    let inputs = x
-                        .iter()
-                        .map(|&v| match figure {
-                            "6a" => input(le, v, inf, rf),
-                            _ => input(le, inf, v, rf),
-                        })
-                        .collect();
-                    let tol = if rf >= 500.0 { 1e-2 } else { 2e-3 };
-                    let n = x.len();
-                    (name, x, inputs, tol, vec![1.0; n])
-                }
-                _ => {
-                    let le = column(&table, &file, "lambda_E")?;
-                    let lt = column(&table, &file, "lambda_T")?;
-                    let lp = column(&table, &file, "lambda_p")?;
-                    let lambda = column(&table, &file, "lambda")?;
-                    let inputs = (0..le.len())
-                        .map(|k| input(le[k], lt[k], lp[k], rf))
-                        .collect();
-                    let n = le.len();
-                    ("lambda", lambda, inputs, FIG8_TOL, vec![1.0; n])
-                }
-            };
+            let (x_name, x, inputs, valid) = columns(figure, &file, &table, rf)?;
             let theirs = theirs
                 .iter()
                 .zip(&valid)
                 .map(|(&f, &v)| if v == 1.0 { f } else { f64::NAN })
                 .collect();
-            // Their n: 6000 (𝓡_f = 20, 100) and 10000 (500) in Fig 4a, the
-            // script's 14000 in Fig 6a except 5000 at 𝓡_f = 500, 5000 in Figs 7, 8.
-            let n = match (figure, rf >= 500.0) {
-                ("4a", false) => 6000.0,
-                ("4a", true) => 10000.0,
-                ("6a", false) => 14000.0,
-                _ => 5000.0,
-            };
             Ok(Spec {
                 figure,
                 file,
@@ -211,9 +221,9 @@ pub fn specs(figure: &'static str) -> Result<Vec<Spec>, JobError> {
                 x,
                 inputs,
                 theirs,
-                tolerance,
+                tolerance: tolerance(figure, rf),
                 rf_bar: rf,
-                grid: rf / n,
+                grid: rf / intervals(figure, rf),
             })
         })
         .collect()
@@ -301,7 +311,7 @@ impl Reproduced {
             ),
         };
         Row {
-            figure: self.spec.figure.into(),
+            figure: self.spec.figure.label().into(),
             item,
             ours: peak(&mut self.ours.iter().flatten().map(|p| p.pull_off.f_c)),
             theirs: peak(&mut self.spec.theirs.iter().copied().filter(|v| v.is_finite())),
@@ -314,35 +324,57 @@ impl Reproduced {
     /// Write `x, lambda, F_c, F_c_error, H_c, F_c_authors` as CSV in `dir`.
     ///
     /// # Errors
-    /// [`JobError::Output`].
+    /// [`JobError`] for an unwritable file.
     pub fn write_csv(&self, dir: &Path) -> Result<(), JobError> {
         let path = dir.join(self.spec.file.replacen("_Fc_", "_tabor_Fc_", 1));
-        let fail = |e: std::io::Error| JobError::Output(format!("{}: {e}", path.display()));
-        let mut w = std::io::BufWriter::new(std::fs::File::create(&path).map_err(fail)?);
-        writeln!(
-            w,
-            "{},lambda,F_c,F_c_error,H_c,F_c_authors",
-            self.spec.x_name
-        )
-        .map_err(fail)?;
-        for (k, p) in self.ours.iter().enumerate() {
-            let (lambda, fc, err, hc) = match p {
+        let rows = self.ours.iter().enumerate().map(|(k, p)| {
+            let nan = f64::NAN;
+            let (lambda, f_c, f_c_error, h_c) = match p {
                 Some(p) => (
                     p.lambda,
                     p.pull_off.f_c,
                     p.pull_off.f_c_error,
                     p.pull_off.h_c,
                 ),
-                None => (self.spec.inputs[k].lambda(), f64::NAN, f64::NAN, f64::NAN),
+                None => (self.spec.inputs[k].lambda(), nan, nan, nan),
             };
-            writeln!(
-                w,
-                "{:.10e},{lambda:.10e},{fc:.12e},{err:.3e},{hc:.8e},{:.10e}",
-                self.spec.x[k], self.spec.theirs[k]
-            )
-            .map_err(fail)?;
-        }
-        Ok(())
+            TableRow {
+                x_name: self.spec.x_name,
+                x: self.spec.x[k],
+                lambda,
+                f_c,
+                f_c_error,
+                h_c,
+                f_c_authors: self.spec.theirs[k],
+            }
+        });
+        crate::output::write_csv(&path, rows)
+    }
+}
+
+/// One CSV row of a reproduced table: `<x>,lambda,F_c,F_c_error,H_c,F_c_authors`.
+struct TableRow {
+    /// Name of the first column.
+    x_name: &'static str,
+    x: f64,
+    lambda: f64,
+    f_c: f64,
+    f_c_error: f64,
+    h_c: f64,
+    f_c_authors: f64,
+}
+
+impl serde::Serialize for TableRow {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut row = serializer.serialize_struct("TableRow", 6)?;
+        row.serialize_field(self.x_name, &self.x)?;
+        row.serialize_field("lambda", &self.lambda)?;
+        row.serialize_field("F_c", &self.f_c)?;
+        row.serialize_field("F_c_error", &self.f_c_error)?;
+        row.serialize_field("H_c", &self.h_c)?;
+        row.serialize_field("F_c_authors", &self.f_c_authors)?;
+        row.end()
     }
 }
 

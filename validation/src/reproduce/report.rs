@@ -3,7 +3,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use crate::run::JobError;
+use crate::exit::JobError;
 
 /// One compared quantity.
 #[derive(Clone, Debug, serde::Serialize)]

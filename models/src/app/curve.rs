@@ -1,4 +1,4 @@
-//! `tabor curve`: the retraction branch F(H), landed exactly on `--h-max`
+//! The curve job: the retraction branch F(H), landed exactly on `h_max`
 //! when that bound is what ended it, and the reason it ended.
 //!
 //! The continuation stops at the first point past its parameter bound, one
@@ -9,17 +9,13 @@
 //! them and the warm start could land on either branch: the curve is then
 //! left as computed and [`Ended::FoldAtHMax`] says so.
 
-use std::path::Path;
-
 use tabor_framework::continuation::{Direction, StopReason};
 use tabor_framework::observe::OnPoint;
 use tabor_framework::prelude::*;
-use tabor_models::error::ModelError;
-use tabor_models::micro::DEFAULT_SPACING;
 
-use crate::input::readable;
-use crate::plot::{line_plot, Axes, Series, Style};
-use crate::run::{Input, JobError};
+use super::{AppError, Cancel, Input};
+use crate::error::{readable, ModelError, ParameterError};
+use crate::micro::DEFAULT_SPACING;
 
 /// One point of a force–displacement curve.
 #[derive(Clone, Copy, Debug, serde::Serialize)]
@@ -31,12 +27,13 @@ pub struct CurvePoint {
     #[serde(rename = "F")]
     pub f: f64,
     /// Stable under displacement control (1, or 0).
-    #[serde(serialize_with = "crate::run::as_digit")]
+    #[serde(serialize_with = "crate::digit::as_digit")]
     pub stable: bool,
 }
 
 /// Why a curve ended.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Ended {
     /// At `H = h_max`, its last point solved there.
     ReachedHMax,
@@ -78,7 +75,7 @@ impl Ended {
 }
 
 /// A computed curve and how it ended.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize)]
 pub struct Curve {
     /// The points in the order traced.
     pub points: Vec<CurvePoint>,
@@ -115,21 +112,53 @@ impl Curve {
     }
 }
 
-/// The whole retraction branch F(H), through jump-out and jump-in, up to
-/// `h_max` (default: past the pull-off, see `MicroProblem::retraction`),
-/// landed on `h_max` as the module describes.
+/// Smallest `h_max` accepted, exclusive: the branch starts at `H = −0.2`.
+pub const H_MAX_ABOVE: f64 = -0.2;
+
+/// Check a bound on H for [`curve`].
 ///
 /// # Errors
-/// [`JobError`] for bad input, a failed continuation or landing solve.
-pub fn curve(input: &Input, h_max: Option<f64>) -> Result<Curve, JobError> {
+/// [`AppError::Parameter`] named `h_max` unless finite and above [`H_MAX_ABOVE`].
+pub fn check_h_max(h_max: f64) -> Result<f64, AppError> {
+    if h_max.is_finite() && h_max > H_MAX_ABOVE {
+        return Ok(h_max);
+    }
+    let range = "(-0.2, inf) (the branch starts at H = -0.2)";
+    Err(ParameterError::new("h_max", h_max, range).into())
+}
+
+/// The whole retraction branch F(H), through jump-out and jump-in, up to
+/// `h_max` (default: past the pull-off, see `MicroProblem::retraction`),
+/// landed on `h_max` as the module describes. `progress` is told the number
+/// of points traced after each; once `cancel` is raised the branch ends
+/// after its current point ([`Ended::Stopped`]) and what was traced is returned.
+///
+/// # Errors
+/// [`AppError`] for bad input, a failed continuation or landing solve.
+pub fn curve(
+    input: &Input,
+    h_max: Option<f64>,
+    cancel: &Cancel,
+    progress: &mut dyn FnMut(usize),
+) -> Result<Curve, AppError> {
+    if let Some(h) = h_max {
+        check_h_max(h)?;
+    }
     let problem = input.problem()?.for_whole_branch(DEFAULT_SPACING)?;
     let w_c = problem.bulge_height();
     let delta_max = h_max.map(|h| h + 1.0 + w_c);
     // The solutions of the last two accepted points.
     let (mut before, mut last): (Option<Solution>, Option<Solution>) = (None, None);
+    let mut traced = 0;
     let mut keep = OnPoint(|_: &BranchPoint, s: &Solution| {
         before = last.replace(s.clone());
-        Flow::Continue
+        traced += 1;
+        progress(traced);
+        if cancel.is_cancelled() {
+            Flow::Stop
+        } else {
+            Flow::Continue
+        }
     });
     let retraction = problem.retraction(delta_max, false, &mut keep)?;
     let branch = retraction.branch;
@@ -179,113 +208,4 @@ pub fn curve(input: &Input, h_max: Option<f64>) -> Result<Curve, JobError> {
         steps,
         h_max,
     })
-}
-
-/// `tabor curve`: the curve to `out` (checked writable before the solve)
-/// and the summary (`wrote c.csv (57 points, ended: reached H = 0)`), or
-/// one JSON object with `ended` and `h_last`.
-///
-/// # Errors
-/// [`JobError`] as [`curve`]; a step limit short of a given `h_max` is a
-/// [`JobError::Solver`] saying how far it got, after the CSV of what was
-/// computed is written.
-pub fn curve_job(
-    input: &Input,
-    h_max: Option<f64>,
-    out: &Path,
-    json: bool,
-) -> Result<(), JobError> {
-    crate::output::check_writable(out, Some("--out"))?;
-    let curve = curve(input, h_max)?;
-    write_curve_csv(out, &curve.points)?;
-    if json {
-        let value = serde_json::json!({
-            "out": out.display().to_string(),
-            "points": curve.points.len(),
-            "steps": curve.steps,
-            "ended": curve.ended.label(),
-            "h_last": curve.h_last(),
-        });
-        println!("{value}");
-    } else {
-        println!(
-            "wrote {} ({} points, ended: {})",
-            out.display(),
-            curve.points.len(),
-            curve.describe()
-        );
-    }
-    match (&curve.ended, h_max) {
-        (Ended::StepLimit { steps }, Some(h)) => Err(JobError::Solver(format!(
-            "the branch reached only H = {} in {steps} steps (its step limit), short of --h-max = {}; {} keeps the {} points computed",
-            readable(curve.h_last()),
-            readable(h),
-            out.display(),
-            curve.points.len()
-        ))),
-        _ => Ok(()),
-    }
-}
-
-/// Write a curve as CSV (`H,F,stable`), replacing `path` only once complete.
-///
-/// # Errors
-/// [`JobError::Input`] for an unwritable path, [`JobError::Output`] for a failed write.
-pub fn write_curve_csv(path: &Path, points: &[CurvePoint]) -> Result<(), JobError> {
-    crate::output::write_csv(path, points)
-}
-
-/// Write a curve as SVG: stable parts and unstable parts as separate series,
-/// with the Bradley (2) and JKR-type (1) limits as dashed lines.
-///
-/// # Errors
-/// [`JobError::Output`].
-pub fn write_curve_svg(
-    path: &Path,
-    title: &str,
-    x_label: &str,
-    x_scale: f64,
-    points: &[CurvePoint],
-) -> Result<(), JobError> {
-    // Runs of equal stability, so that no line joins the two stable branches.
-    let mut runs: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
-    for p in points {
-        match runs.last_mut() {
-            Some((stable, run)) if *stable == p.stable => run.push((p.h * x_scale, p.f)),
-            _ => runs.push((p.stable, vec![(p.h * x_scale, p.f)])),
-        }
-    }
-    let pick = |want: bool| -> Vec<Vec<(f64, f64)>> {
-        runs.iter()
-            .filter(|(s, _)| *s == want)
-            .map(|(_, r)| r.clone())
-            .collect()
-    };
-    let mut series = vec![Series {
-        label: "stable".into(),
-        segments: pick(true),
-        style: Style::Line,
-        color: 0,
-    }];
-    let unstable = pick(false);
-    if !unstable.is_empty() {
-        series.push(Series {
-            label: "unstable (between jump-out and jump-in)".into(),
-            segments: unstable,
-            style: Style::Dashed,
-            color: 1,
-        });
-    }
-    line_plot(
-        path,
-        &Axes {
-            title,
-            x_label,
-            y_label: "F / (pi gamma R_s)",
-            x_log: false,
-        },
-        &series,
-        &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],
-    )
-    .map_err(JobError::Output)
 }

@@ -16,9 +16,10 @@
 //!   grows quadratically.
 
 use tabor_framework::problem::Solution;
-use tabor_models::micro::{contact_radius, Geometry, MicroProblem};
-use tabor_models::tabor::SiInput;
-use tabor_models::traction::TractionLaw;
+
+use crate::micro::{contact_radius, Geometry, MicroProblem};
+use crate::tabor::SiInput;
+use crate::traction::TractionLaw;
 
 /// Largest slope |dw/dr| (rad) without a warning.
 pub const MAX_SLOPE: f64 = 0.3;

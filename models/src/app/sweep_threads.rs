@@ -10,24 +10,27 @@
 //! its last. `jobs` only says whether the two parts run one after the other
 //! or at once: ascending, descending, one thread or two, the rows agree.
 
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{channel, Receiver, Sender};
 
 use tabor_framework::prelude::Scheme;
-use tabor_models::micro::{sweep, SweepPoint, DEFAULT_SPACING};
-use tabor_models::tabor::Dimensionless;
-use tabor_models::traction::Lj39;
+
+use crate::error::ModelError;
+use crate::micro::{sweep, SweepPoint, DEFAULT_SPACING};
+use crate::tabor::Dimensionless;
+use crate::traction::TractionLaw;
 
 /// A sweep point by its index in the range, or why the sweep stopped there.
-pub(crate) type Indexed = (usize, Result<SweepPoint, String>);
+pub(super) type Indexed = (usize, Result<SweepPoint, ModelError>);
 
-/// Sweep `inputs` (on two threads if `jobs ≥ 2`), handing the stream of
-/// points (in the order they are done) to `receive`, which runs on this
-/// thread meanwhile; `stop` ends every sweep after its current point.
-pub(crate) fn sweep_parallel(
+/// Sweep `inputs` under `law` (on two threads if `jobs ≥ 2`), handing the
+/// stream of points (in the order they are done) to `receive`, which runs
+/// on this thread meanwhile; once `stop` returns `true` every sweep ends
+/// after its current point.
+pub(super) fn sweep_parallel<L: TractionLaw>(
+    law: &L,
     inputs: &[Dimensionless],
     jobs: usize,
-    stop: &AtomicBool,
+    stop: &(dyn Fn() -> bool + Sync),
     receive: impl FnOnce(Receiver<Indexed>),
 ) {
     let n = inputs.len();
@@ -41,10 +44,16 @@ pub(crate) fn sweep_parallel(
     std::thread::scope(|scope| {
         let up = tx.clone();
         let down = tx;
-        let upward = move || run(lower, (0..cut).map(at).collect(), &up, stop);
+        let upward = move || run(law, lower, (0..cut).map(at).collect(), &up, stop);
         let downward = move || {
             let reversed: Vec<Dimensionless> = upper.iter().rev().copied().collect();
-            run(&reversed, (cut..n).rev().map(at).collect(), &down, stop)
+            run(
+                law,
+                &reversed,
+                (cut..n).rev().map(at).collect(),
+                &down,
+                stop,
+            )
         };
         if jobs >= 2 {
             scope.spawn(upward);
@@ -60,18 +69,24 @@ pub(crate) fn sweep_parallel(
 }
 
 /// Sweep `part` in order, sending each point under its index from `indices`.
-fn run(part: &[Dimensionless], indices: Vec<usize>, tx: &Sender<Indexed>, stop: &AtomicBool) {
+fn run<L: TractionLaw>(
+    law: &L,
+    part: &[Dimensionless],
+    indices: Vec<usize>,
+    tx: &Sender<Indexed>,
+    stop: &(dyn Fn() -> bool + Sync),
+) {
     if part.is_empty() {
         return;
     }
     let mut k = 0;
-    let result = sweep(&Lj39, part, DEFAULT_SPACING, Scheme::Collocation, |p| {
+    let result = sweep(law, part, DEFAULT_SPACING, Scheme::Collocation, |p| {
         let sent = tx.send((indices[k], Ok(p.clone()))).is_ok();
         k += 1;
-        sent && !stop.load(Ordering::SeqCst)
+        sent && !stop()
     });
     if let Err(e) = result {
-        let _ = tx.send((indices[k], Err(e.to_string())));
+        let _ = tx.send((indices[k], Err(e)));
     }
 }
 

@@ -1,11 +1,13 @@
 //! What `tabor pulloff`, `tabor run` and the built-in example print.
 
-use crate::run::{self, Input, JobError, PullOffReport};
+use tabor_models::app::{self, Input, PullOffReport};
+
+use crate::exit::JobError;
 
 /// The pull-off report of `input`, each of its warnings printed as one
 /// stderr line (`warning: largest membrane slope …`).
 fn solve(input: &Input) -> Result<PullOffReport, JobError> {
-    let (report, _) = run::pull_off(input)?;
+    let (report, _) = app::pull_off(input)?;
     for warning in &report.warnings {
         eprintln!("warning: {warning}");
     }
@@ -17,7 +19,7 @@ fn solve(input: &Input) -> Result<PullOffReport, JobError> {
 ///
 /// # Errors
 /// [`JobError`] from the solve.
-pub fn pull_off_table(input: &Input) -> Result<PullOffReport, JobError> {
+pub fn table(input: &Input) -> Result<PullOffReport, JobError> {
     let report = solve(input)?;
     let show = |v: Option<f64>| v.map_or("inf".to_string(), |v| format!("{v:.6}"));
     println!();
@@ -26,6 +28,7 @@ pub fn pull_off_table(input: &Input) -> Result<PullOffReport, JobError> {
     println!("  lambda_T                   {:>14}", show(report.lambda_t));
     println!("  lambda_p                   {:>14}", show(report.lambda_p));
     println!("  regime                     {:>14}", report.regime);
+    println!("  traction law               {:>14}", report.law);
     println!(
         "  F_c / (pi gamma R_s)       {:>14.8} +- {:.1e}",
         report.f_c, report.f_c_error
@@ -43,24 +46,31 @@ pub fn pull_off_table(input: &Input) -> Result<PullOffReport, JobError> {
     Ok(report)
 }
 
+/// Print `value` as one JSON object.
+///
+/// # Errors
+/// [`JobError::Output`] if it cannot be serialized.
+pub fn print_json(value: &impl serde::Serialize) -> Result<(), JobError> {
+    let text = serde_json::to_string(value).map_err(|e| JobError::Output(e.to_string()))?;
+    println!("{text}");
+    Ok(())
+}
+
 /// The pull-off report of `input` as one JSON object.
 ///
 /// # Errors
 /// [`JobError`] from the solve.
-pub fn pull_off_json(input: &Input) -> Result<(), JobError> {
-    let report = solve(input)?;
-    let text = serde_json::to_string(&report).map_err(|e| JobError::Output(e.to_string()))?;
-    println!("{text}");
-    Ok(())
+pub fn json(input: &Input) -> Result<(), JobError> {
+    print_json(&solve(input)?)
 }
 
 /// `tabor pulloff`: one line, or the JSON object.
 ///
 /// # Errors
 /// [`JobError`] from the solve.
-pub fn pull_off_line(input: &Input, json: bool) -> Result<(), JobError> {
+pub fn line(input: &Input, json: bool) -> Result<(), JobError> {
     if json {
-        return pull_off_json(input);
+        return self::json(input);
     }
     let report = solve(input)?;
     println!(

@@ -1,0 +1,52 @@
+//! The application layer: typed inputs and results and the jobs behind
+//! the `tabor` command line (and, later, the Python package). It neither
+//! prints nor writes files; range checks and their wording live here, the
+//! naming of a parameter as the user wrote it (a flag, a TOML key) is the
+//! caller's.
+//!
+//! * [`Input`]: dimensionless or SI input, the traction law
+//!   ([`LawSpec`](crate::traction::LawSpec)) and the tolerance;
+//! * [`pull_off`] → [`PullOffReport`], with the physical [`Validity`] of
+//!   SI input;
+//! * [`sweep`] over a [`SweepSpec`] → [`SweepOutcome`], rows in order;
+//! * [`curve`] → [`Curve`], the retraction branch F(H);
+//! * [`macro_branch`] over a [`MacroJob`] → [`MacroReport`], the JKR-type model;
+//! * [`bradley`] → [`BradleyReport`], the rigid and pressurized Bradley
+//!   values and their curves.
+//!
+//! The long jobs ([`sweep`], [`curve`]) take a progress callback and a
+//! [`Cancel`] token, and return what they computed when cancelled.
+
+mod bradley;
+mod cancel;
+mod curve;
+mod derived;
+mod error;
+mod input;
+mod macro_job;
+mod pulloff;
+mod sweep;
+mod sweep_threads;
+mod validity;
+
+pub use bradley::{bradley, BradleyPoint, BradleyReport, BradleyValue};
+pub use cancel::Cancel;
+pub use curve::{check_h_max, curve, Curve, CurvePoint, Ended, H_MAX_ABOVE};
+pub use error::AppError;
+pub use input::{graphene_example, Input, DEFAULT_NU, TOLERANCE_RANGE};
+pub use macro_job::{macro_branch, macro_problem, MacroJob, MacroReport, MacroSi, MACRO_INTERVALS};
+pub use pulloff::{pull_off, PullOffReport};
+pub use sweep::{check_points, sweep, SweepOutcome, SweepRow, SweepSpec, Swept, POINTS};
+pub use validity::{Validity, MAX_CONTACT_OVER_RS, MAX_SLOPE, MAX_STRAIN};
+
+/// The number of parallel jobs: `requested`, or every available core.
+///
+/// # Errors
+/// [`AppError::Parameter`] named `jobs` for zero.
+pub fn jobs(requested: Option<usize>) -> Result<usize, AppError> {
+    match requested {
+        Some(0) => Err(crate::error::ParameterError::new("jobs", 0.0, "[1, inf)").into()),
+        Some(n) => Ok(n),
+        None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
+    }
+}

@@ -1,0 +1,271 @@
+//! The command line as clap parses it. One name means one quantity in
+//! every command: `--et --gamma --rs --rf --z0 --t-pre --p --nu` are SI
+//! quantities, the dimensionless ones have their own names (`--lambda-e`,
+//! `--rf-bar`, …; for the macro model the barred groups `--gamma-bar`,
+//! `--t-pre-bar`, `--p-bar` and `--alpha` of paper (3.13), (3.25)).
+
+use std::path::PathBuf;
+
+use clap::builder::{PossibleValuesParser, TypedValueParser};
+use clap::{Args, Parser, Subcommand};
+use tabor_models::app::Swept;
+
+use crate::input::{RawInput, RawMacro};
+use crate::reproduce::job::Figure;
+
+/// `tabor`.
+#[derive(Parser)]
+#[command(
+    name = "tabor",
+    version,
+    about = "Pull-off of elastic membranes from a rigid sphere (generalized Tabor parameter)"
+)]
+pub struct Cli {
+    /// The command (none: the built-in example).
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The swept parameter, read by [`Swept`]'s own spelling.
+fn swept() -> impl TypedValueParser<Value = Swept> {
+    PossibleValuesParser::new(Swept::ALL.map(Swept::flag)).try_map(|s| s.parse::<Swept>())
+}
+
+/// The commands.
+#[derive(Subcommand)]
+pub enum Command {
+    /// Pull-off force F_c for one parameter set.
+    #[command(allow_negative_numbers = true)]
+    Pulloff {
+        /// The parameters.
+        #[command(flatten)]
+        params: Params,
+        /// Relative tolerance on F_c (the mesh is refined until the error estimate meets it).
+        #[arg(long, allow_hyphen_values = true)]
+        tol: Option<f64>,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// F_c along a log-spaced range of one sub-parameter (warm-started fold solves).
+    #[command(allow_negative_numbers = true)]
+    Sweep {
+        /// The swept parameter.
+        #[arg(value_parser = swept())]
+        parameter: Swept,
+        /// First value.
+        #[arg(long, allow_hyphen_values = true)]
+        from: f64,
+        /// Last value.
+        #[arg(long, allow_hyphen_values = true)]
+        to: f64,
+        /// Number of log-spaced points (>= 2).
+        #[arg(long, default_value_t = 11)]
+        points: usize,
+        /// The parameters, without the swept one.
+        #[command(flatten)]
+        params: Params,
+        /// CSV output, written point by point.
+        #[arg(long)]
+        out: PathBuf,
+        /// Parallel jobs (the range swept from both ends, in jobs/2 pieces); default: all cores.
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Print the summary as one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The whole force-displacement branch F(H) with stability flags.
+    #[command(allow_negative_numbers = true)]
+    Curve {
+        /// The parameters.
+        #[command(flatten)]
+        params: Params,
+        /// Largest H (default: a little past pull-off).
+        #[arg(long, allow_hyphen_values = true)]
+        h_max: Option<f64>,
+        /// CSV output (columns H,F,stable).
+        #[arg(long)]
+        out: PathBuf,
+        /// Print the summary as one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Rigid and pressurized Bradley F_c (the rigid membrane flat, and frozen in its pressure bulge).
+    #[command(allow_negative_numbers = true)]
+    Bradley {
+        /// The parameters.
+        #[command(flatten)]
+        params: Params,
+        /// CSV output of the force-displacement curves (columns H,F_rigid,F_pressurized).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Largest H of the curves (they start at H = -0.2).
+        #[arg(long, allow_hyphen_values = true, default_value_t = 5.0)]
+        h_max: f64,
+        /// Points of the curves.
+        #[arg(long, default_value_t = 521)]
+        points: usize,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The macroscopic (JKR-type) model: F-Delta and F-A branch and pull-off.
+    #[command(name = "macro", allow_negative_numbers = true)]
+    Macro {
+        /// The parameters.
+        #[command(flatten)]
+        params: MacroParams,
+        /// Largest contact radius A of the branch (default min(4, 0.9 R_f bar)).
+        #[arg(long, allow_hyphen_values = true)]
+        a_max: Option<f64>,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+        /// CSV output of the branch (columns A,Delta,F,stable).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Run the job described by a TOML file (quantities with units; optional sweep).
+    Run {
+        /// The configuration file (see `tabor example-config`).
+        file: PathBuf,
+        /// Print the result as one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Print a commented configuration template.
+    ExampleConfig,
+    /// Reproduce a figure of the paper against the authors' data (CSV, SVG, report.md).
+    Reproduce {
+        /// The figure.
+        #[arg(value_enum)]
+        figure: Figure,
+        /// Output directory.
+        #[arg(long, default_value = "tabor-out/reproduce")]
+        out: PathBuf,
+        /// Parallel jobs (independent sweeps); default: all cores.
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Print the summary as one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// Dimensionless (`--lambda-e … --rf-bar …`) or SI (`--et … --gamma … --rs … --rf … --z0 …`)
+/// input of the micro model, and its traction law.
+///
+/// Every number accepts a leading `-` (`-1`, `-inf`), so that a bad value
+/// reaches the range check and its message instead of being read as a flag.
+#[derive(Args, Clone)]
+pub struct Params {
+    /// λ_E (4.15), dimensionless input.
+    #[arg(long, allow_hyphen_values = true)]
+    lambda_e: Option<f64>,
+    /// λ_T (4.16); omitted: no pretension.
+    #[arg(long, allow_hyphen_values = true)]
+    lambda_t: Option<f64>,
+    /// λ_p (4.17); omitted: no pressure.
+    #[arg(long, allow_hyphen_values = true)]
+    lambda_p: Option<f64>,
+    /// 𝓡_f = R_f/√(z0 R_s).
+    #[arg(long, allow_hyphen_values = true)]
+    rf_bar: Option<f64>,
+    #[command(flatten)]
+    si: Si,
+    /// LJ equilibrium spacing z0, m.
+    #[arg(long, allow_hyphen_values = true)]
+    z0: Option<f64>,
+    /// Traction law: lj-3-9 (default), lj:N,M (Lennard-Jones N-M) or morse:RANGE.
+    #[arg(long)]
+    law: Option<String>,
+}
+
+/// The SI quantities every model takes (all but z0).
+#[derive(Args, Clone, Copy)]
+struct Si {
+    /// In-plane stiffness Et, N/m.
+    #[arg(long, allow_hyphen_values = true)]
+    et: Option<f64>,
+    /// Adhesion energy γ, J/m².
+    #[arg(long, allow_hyphen_values = true)]
+    gamma: Option<f64>,
+    /// Sphere radius R_s, m.
+    #[arg(long, allow_hyphen_values = true)]
+    rs: Option<f64>,
+    /// Membrane (hole) radius R_f, m.
+    #[arg(long, allow_hyphen_values = true)]
+    rf: Option<f64>,
+    /// Pretension T_pre, N/m (SI input; omitted: none).
+    #[arg(long, allow_hyphen_values = true)]
+    t_pre: Option<f64>,
+    /// Pressure p, Pa (SI input; omitted: none).
+    #[arg(long, allow_hyphen_values = true)]
+    p: Option<f64>,
+    /// Poisson ratio (default 0.165, graphene).
+    #[arg(long, allow_hyphen_values = true)]
+    nu: Option<f64>,
+}
+
+impl Params {
+    /// The parameters as given.
+    pub fn raw(&self) -> RawInput {
+        let si = self.si;
+        RawInput {
+            lambda_e: self.lambda_e,
+            lambda_t: self.lambda_t,
+            lambda_p: self.lambda_p,
+            rf_bar: self.rf_bar,
+            et: si.et,
+            gamma: si.gamma,
+            rs: si.rs,
+            rf: si.rf,
+            z0: self.z0,
+            t_pre: si.t_pre,
+            p: si.p,
+            nu: si.nu,
+            law: self.law.clone(),
+        }
+    }
+}
+
+/// Dimensionless (`--gamma-bar … --alpha …`) or SI (`--et … --gamma … --rs … --rf …`)
+/// input of the macro model.
+#[derive(Args, Clone, Copy)]
+pub struct MacroParams {
+    /// Γ = γ/Et, dimensionless input.
+    #[arg(long, allow_hyphen_values = true)]
+    gamma_bar: Option<f64>,
+    /// 𝒯_pre = T_pre/Et; omitted: no pretension.
+    #[arg(long, allow_hyphen_values = true)]
+    t_pre_bar: Option<f64>,
+    /// P = p R_s/Et; omitted: no pressure.
+    #[arg(long, allow_hyphen_values = true)]
+    p_bar: Option<f64>,
+    /// α = R_s/R_f.
+    #[arg(long, allow_hyphen_values = true)]
+    alpha: Option<f64>,
+    #[command(flatten)]
+    si: Si,
+}
+
+impl MacroParams {
+    /// The parameters as given.
+    pub fn raw(&self) -> RawMacro {
+        let si = self.si;
+        RawMacro {
+            gamma_bar: self.gamma_bar,
+            t_pre_bar: self.t_pre_bar,
+            p_bar: self.p_bar,
+            alpha: self.alpha,
+            et: si.et,
+            gamma: si.gamma,
+            rs: si.rs,
+            rf: si.rf,
+            t_pre: si.t_pre,
+            p: si.p,
+            nu: si.nu,
+        }
+    }
+}

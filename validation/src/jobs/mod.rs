@@ -1,0 +1,9 @@
+//! The command line's jobs: each calls [`tabor_models::app`] and prints or
+//! writes what it returns.
+
+pub mod bradley;
+pub mod curve;
+pub mod example;
+pub mod macro_job;
+pub mod pulloff;
+pub mod sweep;
