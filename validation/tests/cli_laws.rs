@@ -1,0 +1,157 @@
+//! The command line's law selection and its newer commands: `--law` on the
+//! micro jobs (TOML `law`, JSON `"law"`), `macro` from SI input, and
+//! `tabor bradley`.
+
+mod common;
+
+use approx::assert_relative_eq;
+use common::{assert_rejected, scratch, tabor, write};
+use tabor_framework::prelude::Scheme;
+use tabor_models::bradley::pressurized_pull_off;
+use tabor_models::micro::{MicroProblem, DEFAULT_SPACING};
+use tabor_models::tabor::Dimensionless;
+use tabor_models::traction::Lj39;
+
+/// The JSON object `tabor args` printed (exit 0).
+fn json(args: &[&str]) -> serde_json::Value {
+    let (code, out, err) = tabor(args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    serde_json::from_str(out.trim()).unwrap_or_else(|e| panic!("{args:?}: {e}: {out}"))
+}
+
+const GRAPHENE: [&str; 10] = [
+    "--et", "340", "--gamma", "0.2125", "--rs", "4e-7", "--rf", "2e-6", "--z0", "1e-9",
+];
+
+#[test]
+fn lj_3_9_by_exponents_is_the_default_law() {
+    let pulloff = |extra: &[&str]| {
+        let args: Vec<&str> = ["pulloff", "--json"]
+            .into_iter()
+            .chain(GRAPHENE)
+            .chain(extra.iter().copied())
+            .collect();
+        json(&args)
+    };
+    let default = pulloff(&[]);
+    let by_exponents = pulloff(&["--law", "lj:3,9"]);
+    assert_eq!(default["law"], "lj-3-9");
+    assert_eq!(by_exponents["law"], "lj:3,9");
+    let f = |v: &serde_json::Value| v["F_c"].as_f64().unwrap();
+    assert_relative_eq!(f(&by_exponents), f(&default), max_relative = 1e-12);
+    // The same from a file's `law` key.
+    let dir = scratch("cli-laws-toml");
+    let si = "et = \"340 N/m\"\ngamma = \"0.2125 J/m2\"\nrs = \"400 nm\"\nrf = \"2 um\"\nz0 = \"1 nm\"\n";
+    let file = write(&dir, "lj.toml", &format!("{si}law = \"lj:3,9\"\n"));
+    let from_file = json(&["run", &file, "--json"]);
+    assert_eq!(from_file["law"], "lj:3,9");
+    assert_relative_eq!(f(&from_file), f(&default), max_relative = 1e-12);
+}
+
+#[test]
+fn morse_runs_the_pull_off() {
+    let v = json(&[
+        "pulloff",
+        "--lambda-e",
+        "1",
+        "--rf-bar",
+        "100",
+        "--law",
+        "morse:0.5",
+        "--json",
+    ]);
+    assert_eq!(v["law"], "morse:0.5");
+    let (f_c, error) = (v["F_c"].as_f64().unwrap(), v["F_c_error"].as_f64().unwrap());
+    assert!(f_c > 1.0 && f_c < 2.0, "{f_c}");
+    assert!(error < 1e-6 * f_c, "{error}");
+}
+
+#[test]
+fn a_bad_law_is_one_line_naming_it() {
+    assert_rejected(
+        &[
+            "pulloff",
+            "--lambda-e",
+            "1",
+            "--rf-bar",
+            "100",
+            "--law",
+            "lj-4-10",
+        ],
+        "error: --law = \"lj-4-10\" is not one of lj-3-9, lj:N,M, morse:RANGE",
+    );
+}
+
+#[test]
+fn macro_si_input_equals_its_dimensionless_groups() {
+    // Γ = γ/Et = 0.05, 𝒯_pre = 0.01, P = p R_s/Et = 5e-5, α = R_s/R_f = 0.05.
+    let si = json(&[
+        "macro", "--et", "340", "--gamma", "17", "--t-pre", "3.4", "--p", "42500", "--rs", "4e-7",
+        "--rf", "8e-6", "--json",
+    ]);
+    let groups = json(&[
+        "macro",
+        "--gamma-bar",
+        "0.05",
+        "--t-pre-bar",
+        "0.01",
+        "--p-bar",
+        "5e-5",
+        "--alpha",
+        "0.05",
+        "--json",
+    ]);
+    for key in ["F_c", "A_c", "Delta_c", "rs_bar"] {
+        let (a, b) = (si[key].as_f64().unwrap(), groups[key].as_f64().unwrap());
+        assert_relative_eq!(a, b, max_relative = 1e-8);
+    }
+    let force = si["pull_off_force_N"].as_f64().unwrap();
+    let expected = groups["F_c"].as_f64().unwrap() * std::f64::consts::PI * 17.0 * 4e-7;
+    assert_relative_eq!(force, expected, max_relative = 1e-8);
+    assert_rejected(
+        &[
+            "macro",
+            "--gamma",
+            "17",
+            "--gamma-bar",
+            "0.05",
+            "--alpha",
+            "0.05",
+        ],
+        "--gamma and --gamma-bar cannot be combined",
+    );
+}
+
+#[test]
+fn bradley_gives_two_and_the_pressurized_value() {
+    let rigid = json(&["bradley", "--lambda-e", "1", "--rf-bar", "1e5", "--json"]);
+    assert_eq!(rigid["rigid"]["F_c"].as_f64().unwrap(), 2.0);
+    assert_eq!(rigid["pressurized"], rigid["rigid"]);
+    let dir = scratch("cli-bradley");
+    let out = dir.join("b.csv");
+    let args = [
+        "bradley",
+        "--lambda-e",
+        "1",
+        "--lambda-p",
+        "1",
+        "--rf-bar",
+        "100",
+        "--json",
+        "--out",
+    ];
+    let v = json(&[&args[..], &[out.to_str().unwrap()]].concat());
+    let d = Dimensionless {
+        lambda_e: 1.0,
+        lambda_t: f64::INFINITY,
+        lambda_p: 1.0,
+        rf_bar: 100.0,
+        nu: 0.165,
+    };
+    let problem = MicroProblem::rescaled(Lj39, &d, DEFAULT_SPACING, Scheme::Collocation).unwrap();
+    let (f_c, _) = pressurized_pull_off(&Lj39, &problem.bulge.unwrap().shape);
+    assert_eq!(v["pressurized"]["F_c"].as_f64().unwrap(), f_c);
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(text.lines().next(), Some("H,F_rigid,F_pressurized"));
+    assert_eq!(text.lines().count(), 522);
+}
