@@ -39,6 +39,51 @@ pub struct Axes<'a> {
     pub x_log: bool,
 }
 
+/// `series` with x on the plotted axis (log10 x on a log axis).
+fn on_axis(series: &[Series], x_log: bool) -> Vec<Series> {
+    let x_of = |x: f64| if x_log { x.log10() } else { x };
+    series
+        .iter()
+        .map(|s| Series {
+            label: s.label.clone(),
+            segments: s
+                .segments
+                .iter()
+                .map(|seg| seg.iter().map(|&(x, y)| (x_of(x), y)).collect())
+                .collect(),
+            style: s.style,
+            color: s.color,
+        })
+        .collect()
+}
+
+/// `(x0, x1, y0, y1)` covering the finite points and the levels, or `None`
+/// when there is nothing to plot.
+fn bounds(series: &[Series], levels: &[(f64, &str)]) -> Option<(f64, f64, f64, f64)> {
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    let all = series
+        .iter()
+        .flat_map(|s| s.segments.iter().flatten())
+        .filter(|p| p.0.is_finite() && p.1.is_finite());
+    for &(x, y) in all {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    for &(l, _) in levels {
+        y0 = y0.min(l);
+        y1 = y1.max(l);
+    }
+    let empty = x0 >= x1 || y0 > y1 || x0.is_nan() || y0.is_nan();
+    (!empty).then_some((x0, x1, y0, y1))
+}
+
 /// Write an SVG line plot with optional log x axis and dashed reference levels.
 ///
 /// A log axis is drawn as log10(x) on a linear axis with `10^k` tick labels,
@@ -53,44 +98,11 @@ pub fn line_plot(
     series: &[Series],
     levels: &[(f64, &str)],
 ) -> Result<(), String> {
-    let x_of = |x: f64| if axes.x_log { x.log10() } else { x };
-    let series: Vec<Series> = series
-        .iter()
-        .map(|s| Series {
-            label: s.label.clone(),
-            segments: s
-                .segments
-                .iter()
-                .map(|seg| seg.iter().map(|&(x, y)| (x_of(x), y)).collect())
-                .collect(),
-            style: s.style,
-            color: s.color,
-        })
-        .collect();
+    let series = on_axis(series, axes.x_log);
     let title = axes.title;
-    let all = series
-        .iter()
-        .flat_map(|s| s.segments.iter().flatten())
-        .filter(|p| p.0.is_finite() && p.1.is_finite());
-    let (mut x0, mut x1, mut y0, mut y1) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    for &(x, y) in all {
-        x0 = x0.min(x);
-        x1 = x1.max(x);
-        y0 = y0.min(y);
-        y1 = y1.max(y);
-    }
-    for &(l, _) in levels {
-        y0 = y0.min(l);
-        y1 = y1.max(l);
-    }
-    if x0 >= x1 || y0 > y1 || x0.is_nan() || y0.is_nan() {
+    let Some((x0, x1, y0, y1)) = bounds(&series, levels) else {
         return Err(format!("{title}: nothing to plot"));
-    }
+    };
     let pad = 0.05 * (y1 - y0).max(1e-12);
     let (partial, _) = crate::output::Partial::create(path, None).map_err(|e| e.to_string())?;
     let root = SVGBackend::new(partial.path(), (800, 560)).into_drawing_area();

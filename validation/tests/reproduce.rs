@@ -2,7 +2,7 @@
 //! through the same library code the command runs, failing when a
 //! reproduced value leaves its tolerance.
 
-use tabor_validation::reproduce::{curves, fig5, fig8b, pulloff_table};
+use tabor_validation::reproduce::{curves, fig5, fig8b, limit_curves, pulloff_table};
 
 #[test]
 fn fig5_pull_off_states_match_the_authors() {
@@ -54,7 +54,7 @@ fn fig8a_first_points_of_two_files() {
 
 #[test]
 fn rigid_and_macro_curves() {
-    let (rigid, _) = curves::rigid_curve("4b", "fig4b_rigid_bradley_Rf_100.csv").unwrap();
+    let (rigid, _) = limit_curves::rigid_curve("4b", "fig4b_rigid_bradley_Rf_100.csv").unwrap();
     eprintln!("{}: {:.2e}", rigid.item, rigid.deviation);
     assert!(rigid.pass);
     // Fig 6c, λ_E = 1000, λ_T = 10: Γ = λ_E²/𝓡_s⁴, 𝒯_pre = λ_E²/(λ_T 𝓡_s²).
@@ -66,7 +66,8 @@ fn rigid_and_macro_curves() {
         nu: 0.165,
     };
     let (row, _) =
-        curves::macro_curve("6c", "fig6c_macro_FD_lambdaE_1000_lambdaT_10.csv", input, 0).unwrap();
+        limit_curves::macro_curve("6c", "fig6c_macro_FD_lambdaE_1000_lambdaT_10.csv", input, 0)
+            .unwrap();
     eprintln!("{}: {:.2e}", row.item, row.deviation);
     assert!(row.pass, "{}: {:.2e}", row.item, row.deviation);
 }

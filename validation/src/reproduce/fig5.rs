@@ -207,6 +207,16 @@ pub fn write(dir: &Path, states: &[State]) -> Result<(), JobError> {
         })
     });
     crate::output::write_csv(&dir.join("fig5_tabor_pulloff_profiles.csv"), rows)?;
+    draw_profiles(dir, &profile_series(states)?)?;
+    energy_panel(dir, states)
+}
+
+/// The series of panels a–c (membrane and sphere, gap, potential): ours
+/// near the contact, the authors' stored states as markers.
+///
+/// # Errors
+/// [`JobError::Input`] for unreadable reference data.
+fn profile_series(states: &[State]) -> Result<[Vec<Series>; 3], JobError> {
     let theirs = Table::read("fig5_pulloff_profiles_Rf_100.csv").map_err(JobError::Input)?;
     let r_nm = theirs.column("r_nm").map_err(JobError::Input)?;
     let mut panels: [Vec<Series>; 3] = Default::default();
@@ -274,6 +284,14 @@ pub fn write(dir: &Path, states: &[State]) -> Result<(), JobError> {
         });
         panels[2].push(authors("ULJ_over_gamma")?);
     }
+    Ok(panels)
+}
+
+/// Draw panels a–c.
+///
+/// # Errors
+/// [`JobError::Output`].
+fn draw_profiles(dir: &Path, panels: &[Vec<Series>; 3]) -> Result<(), JobError> {
     let specs = [
         (
             "fig5a_profiles.svg",
@@ -294,7 +312,7 @@ pub fn write(dir: &Path, states: &[State]) -> Result<(), JobError> {
             vec![(Lj39.potential(Lj39.contact_gap()), "contact line 0.8475")],
         ),
     ];
-    for ((name, title, y, levels), series) in specs.into_iter().zip(&panels) {
+    for ((name, title, y, levels), series) in specs.into_iter().zip(panels) {
         line_plot(
             &dir.join(name),
             &Axes {
@@ -308,6 +326,14 @@ pub fn write(dir: &Path, states: &[State]) -> Result<(), JobError> {
         )
         .map_err(JobError::Output)?;
     }
+    Ok(())
+}
+
+/// Panel d: U_ad/(πγa²) against λ_E, ours and the authors'.
+///
+/// # Errors
+/// [`JobError`] for unreadable reference data or unwritable output.
+fn energy_panel(dir: &Path, states: &[State]) -> Result<(), JobError> {
     let t = Table::read("fig5_summary.csv").map_err(JobError::Input)?;
     let (le, ua) = (
         t.column("lambda_E").map_err(JobError::Input)?,

@@ -102,35 +102,7 @@ fn inside(curves: &[Vec<(f64, f64)>], points: &[(f64, f64)]) -> f64 {
 pub fn reproduce(dir: &Path, fig8a: &[Reproduced]) -> Result<Vec<Row>, JobError> {
     let m = measurements()?;
     let rel = |a: f64, b: f64| (a / b - 1.0).abs();
-    let sorted = |mut c: Vec<(f64, f64)>| {
-        c.sort_by(|a, b| a.0.total_cmp(&b.0));
-        c
-    };
-    let ours: Vec<Vec<(f64, f64)>> = fig8a
-        .iter()
-        .map(|r| {
-            sorted(
-                r.ours
-                    .iter()
-                    .flatten()
-                    .map(|p| (p.lambda, p.pull_off.f_c))
-                    .collect(),
-            )
-        })
-        .collect();
-    let theirs: Vec<Vec<(f64, f64)>> = fig8a
-        .iter()
-        .map(|r| {
-            r.spec
-                .x
-                .iter()
-                .zip(&r.spec.theirs)
-                .filter(|(_, f)| f.is_finite())
-                .map(|(&l, &f)| (l, f))
-                .collect::<Vec<_>>()
-        })
-        .map(sorted)
-        .collect();
+    let (ours, theirs) = curves(fig8a);
     let points: Vec<(f64, f64)> = m.iter().map(|x| (x.1, x.2)).collect();
     let (share_ours, share_theirs) = (inside(&ours, &points), inside(&theirs, &points));
     let row = |item: &str, o: f64, t: f64, d: f64, tol: &str, pass: bool| Row {
@@ -178,12 +150,58 @@ pub fn reproduce(dir: &Path, fig8a: &[Reproduced]) -> Result<Vec<Row>, JobError>
             (share_ours - share_theirs).abs() <= 2e-2,
         ),
     ];
+    plot(dir, &ours, &m)?;
+    Ok(rows)
+}
+
+/// F_c(λ) of each Fig 8a file, sorted by λ.
+type Curves = Vec<Vec<(f64, f64)>>;
+
+/// Our and the authors' F_c(λ) of every Fig 8a file.
+fn curves(fig8a: &[Reproduced]) -> (Curves, Curves) {
+    let sorted = |mut c: Vec<(f64, f64)>| {
+        c.sort_by(|a, b| a.0.total_cmp(&b.0));
+        c
+    };
+    let ours: Vec<Vec<(f64, f64)>> = fig8a
+        .iter()
+        .map(|r| {
+            sorted(
+                r.ours
+                    .iter()
+                    .flatten()
+                    .map(|p| (p.lambda, p.pull_off.f_c))
+                    .collect(),
+            )
+        })
+        .collect();
+    let theirs: Vec<Vec<(f64, f64)>> = fig8a
+        .iter()
+        .map(|r| {
+            r.spec
+                .x
+                .iter()
+                .zip(&r.spec.theirs)
+                .filter(|(_, f)| f.is_finite())
+                .map(|(&l, &f)| (l, f))
+                .collect::<Vec<_>>()
+        })
+        .map(sorted)
+        .collect();
+    (ours, theirs)
+}
+
+/// The panel: the envelope of our Fig 8a curves and the measurements by group.
+///
+/// # Errors
+/// [`JobError::Output`].
+fn plot(dir: &Path, ours: &[Vec<(f64, f64)>], m: &[Measurement]) -> Result<(), JobError> {
     let grid: Vec<f64> = (0..=200)
         .map(|k| 10f64.powf(-3.0 + 5.0 * k as f64 / 200.0))
         .collect();
     let bound = |upper: bool| -> Vec<(f64, f64)> {
         grid.iter()
-            .filter_map(|&l| envelope(&ours, l).map(|(lo, hi)| (l, if upper { hi } else { lo })))
+            .filter_map(|&l| envelope(ours, l).map(|(lo, hi)| (l, if upper { hi } else { lo })))
             .collect()
     };
     let mut series = vec![
@@ -226,6 +244,5 @@ pub fn reproduce(dir: &Path, fig8a: &[Reproduced]) -> Result<Vec<Row>, JobError>
         &series,
         &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],
     )
-    .map_err(JobError::Output)?;
-    Ok(rows)
+    .map_err(JobError::Output)
 }

@@ -7,9 +7,11 @@ pub mod fig3;
 pub mod fig5;
 pub mod fig8b;
 pub mod job;
+pub mod limit_curves;
 pub mod part;
 pub mod pulloff_table;
 mod report;
+mod table_specs;
 
 use std::path::Path;
 
@@ -255,7 +257,7 @@ fn panel_b(
     done: &[Option<curves::MicroCurve>],
     runs: &[Run],
 ) -> Result<Row, JobError> {
-    let (rigid_row, rigid) = curves::rigid_curve(
+    let (rigid_row, rigid) = limit_curves::rigid_curve(
         &format!("{label}b"),
         &format!("fig{label}b_rigid_bradley_Rf_100.csv"),
     )?;
@@ -294,7 +296,7 @@ fn panel_c(
             series.extend(c.series(k, 1.0 / fh_input(r.lambda_e, r.lambda_t).lambda()));
         }
         let file = macro_file(figure, r);
-        match curves::macro_curve(&format!("{label}c"), &file, macro_input(r), k) {
+        match limit_curves::macro_curve(&format!("{label}c"), &file, macro_input(r), k) {
             Ok((row, s)) => {
                 rows.push(row);
                 series.extend(s);
