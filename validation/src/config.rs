@@ -9,8 +9,9 @@ use serde::Deserialize;
 use tabor_models::app::{Input, Swept};
 
 use crate::exit::JobError;
-use crate::input::{Naming, RawInput};
+use crate::input::RawInput;
 use crate::jobs::{pulloff, sweep};
+use crate::naming::Naming;
 
 /// The commented template printed by `tabor example-config`.
 pub const EXAMPLE: &str = r#"# tabor configuration. Quantities carry units; give either the SI block

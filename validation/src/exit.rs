@@ -51,7 +51,7 @@ impl JobError {
     }
 
     /// The same error with a parameter's name as the user wrote it.
-    pub fn named(self, naming: crate::input::Naming) -> Self {
+    pub fn named(self, naming: crate::naming::Naming) -> Self {
         match self {
             Self::Parameter(p) => Self::Parameter(naming.parameter(p)),
             other => other,

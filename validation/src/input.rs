@@ -1,99 +1,14 @@
-//! The parameters of a job as the user gave them (flags or TOML keys), the
-//! checks that they do not conflict, and messages that name them as written.
+//! The parameters of a job as the user gave them (flags or TOML keys) and
+//! the checks that they do not conflict, in messages that name them as
+//! written ([`Naming`]).
 
 use tabor_models::app::{Input, MacroJob, MacroSi, SweepSpec, Swept, DEFAULT_NU};
-use tabor_models::error::ParameterError;
 use tabor_models::jkr::MacroInput;
 use tabor_models::tabor::{Dimensionless, SiInput};
-use tabor_models::traction::{LawSpec, LawSpecError, LAW_SPELLINGS};
+use tabor_models::traction::LawSpec;
 
 use crate::exit::JobError;
-
-/// How the user wrote the parameters: command-line flags (`--lambda-e`,
-/// `--from`) or TOML keys (`lambda_e`, `sweep.from`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Naming {
-    /// Command-line flags.
-    Cli,
-    /// Keys of a configuration file.
-    Toml,
-}
-
-/// Keys of the `[sweep]` table (flags of `tabor sweep`).
-const SWEEP_KEYS: &[&str] = &["parameter", "from", "to", "points", "out", "jobs"];
-/// Every other key the user can write, under its library name.
-const KEYS: &[&str] = &[
-    "lambda_e",
-    "lambda_t",
-    "lambda_p",
-    "rf_bar",
-    "et",
-    "gamma",
-    "rs",
-    "rf",
-    "z0",
-    "t_pre",
-    "p",
-    "nu",
-    "gamma_bar",
-    "t_pre_bar",
-    "p_bar",
-    "alpha",
-    "a_max",
-    "h_max",
-    "law",
-];
-
-impl Naming {
-    /// The user's name of the library's parameter `name` (`lambda_e` →
-    /// `--lambda-e` or `lambda_e`, `from` → `--from` or `sweep.from`,
-    /// `tolerance` → `--tol` or `tol`); other names are returned unchanged.
-    pub fn key(self, name: &str) -> String {
-        let name = if name == "tolerance" { "tol" } else { name };
-        let sweep = SWEEP_KEYS.contains(&name);
-        if !sweep && !KEYS.contains(&name) && name != "tol" {
-            return name.to_string();
-        }
-        match self {
-            Self::Cli => format!("--{}", name.replace('_', "-")),
-            Self::Toml if sweep => format!("sweep.{name}"),
-            Self::Toml => name.to_string(),
-        }
-    }
-
-    /// `p` under the user's name of its parameter.
-    pub fn parameter(self, p: ParameterError) -> ParameterError {
-        ParameterError {
-            name: self.key(&p.name),
-            ..p
-        }
-    }
-
-    /// How the user chose the swept parameter.
-    fn swept(self, swept: Swept) -> String {
-        match self {
-            Self::Cli => format!("sweep {}", swept.flag()),
-            Self::Toml => format!("sweep.parameter = \"{}\"", swept.flag()),
-        }
-    }
-
-    /// The law spelled `text`.
-    ///
-    /// # Errors
-    /// [`JobError::Input`] naming the flag or key, the text and the
-    /// accepted spellings, or the law's parameter out of range.
-    pub fn law(self, text: &str) -> Result<LawSpec, JobError> {
-        let key = self.key("law");
-        text.parse().map_err(|e| {
-            JobError::Input(match e {
-                LawSpecError::Unknown(_) => {
-                    format!("{key} = {text:?} is not one of {LAW_SPELLINGS}")
-                }
-                LawSpecError::Parameter(p) => format!("{key} = {text:?}: {p}"),
-            })
-        })
-    }
-}
+use crate::naming::Naming;
 
 /// The first key of `keys` given a value.
 fn first(keys: &[(&'static str, Option<f64>)]) -> Option<&'static str> {
@@ -210,7 +125,7 @@ impl RawInput {
     pub fn resolve(&self, swept: Option<Swept>, naming: Naming) -> Result<Input, JobError> {
         let n = |k: &str| naming.key(k);
         let law = match &self.law {
-            Some(text) => naming.law(text)?,
+            Some(text) => naming.law(text).map_err(JobError::Input)?,
             None => LawSpec::default(),
         };
         let dimensionless = exclusive(&self.si_keys(), &self.dimensionless_keys(), naming)?;

@@ -17,6 +17,7 @@ pub mod exit;
 pub mod input;
 pub mod interrupt;
 pub mod jobs;
+pub mod naming;
 pub mod output;
 pub mod plot;
 pub mod reference;

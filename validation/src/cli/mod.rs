@@ -9,8 +9,8 @@ pub use args::{Cli, Command, MacroParams, Params};
 use clap::Parser;
 
 use crate::exit::{self, JobError};
-use crate::input::Naming;
 use crate::jobs::{bradley, curve, example, macro_job, pulloff, sweep};
+use crate::naming::Naming;
 use crate::{config, interrupt, output, reproduce};
 
 /// Run one parsed command line.

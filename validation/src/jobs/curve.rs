@@ -20,7 +20,7 @@ use crate::plot::{line_plot, Axes, Series, Style};
 /// computed is written.
 pub fn run(input: &Input, h_max: Option<f64>, out: &Path, json: bool) -> Result<(), JobError> {
     if let Some(h) = h_max {
-        app::check_h_max(h).map_err(|e| JobError::from(e).named(crate::input::Naming::Cli))?;
+        app::check_h_max(h).map_err(|e| JobError::from(e).named(crate::naming::Naming::Cli))?;
     }
     crate::output::check_writable(out, Some("--out"))?;
     let curve = app::curve(input, h_max, interrupt::token(), &mut |_| ())?;

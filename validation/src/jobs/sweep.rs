@@ -6,8 +6,8 @@ use std::path::Path;
 use tabor_models::app::{self, SweepRow, SweepSpec};
 
 use crate::exit::JobError;
-use crate::input::Naming;
 use crate::interrupt;
+use crate::naming::Naming;
 use crate::output::{check_writable, CsvOut};
 
 /// Sweep `spec` on `jobs` threads and write
