@@ -28,7 +28,7 @@ pub fn table(input: &Input) -> Result<PullOffReport, JobError> {
     println!("  lambda_T                   {:>14}", show(report.lambda_t));
     println!("  lambda_p                   {:>14}", show(report.lambda_p));
     println!("  regime                     {:>14}", report.regime);
-    println!("  traction law               {:>14}", report.law);
+    println!("  traction law               {:>14}", report.law.to_string());
     println!(
         "  F_c / (pi gamma R_s)       {:>14.8} +- {:.1e}",
         report.f_c, report.f_c_error
