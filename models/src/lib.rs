@@ -9,7 +9,9 @@
 //! * [`bradley`]: the rigid Bradley limit and the pressurized Bradley model;
 //! * [`tabor`]: the generalized Tabor parameter λ and its sub-parameters;
 //! * [`traction`]: traction–separation laws, one file each;
-//! * [`structure`]: what a membrane (or a plate) contributes to [`micro`].
+//! * [`structure`]: what a membrane (or a plate) contributes to [`micro`];
+//! * [`app`]: the application layer (typed inputs and results, the jobs),
+//!   which the command line calls and which never prints.
 //!
 //! No model writes a Jacobian: the framework differentiates them with dual numbers.
 #![warn(missing_docs)]
@@ -17,7 +19,9 @@
 // chains would hide the stencil.
 #![allow(clippy::needless_range_loop)]
 
+pub mod app;
 pub mod bradley;
+pub mod digit;
 pub mod error;
 pub mod hencky;
 pub mod jkr;

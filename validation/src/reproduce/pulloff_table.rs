@@ -1,18 +1,6 @@
 //! The pull-off force tables of Figs 4a, 6a, 7 and 8a: one warm-started
-//! sweep per reference file, compared point by point.
-//!
-//! Tolerances (relative, on F_c), from the authors' grids
-//! (`reference/METHOD_NOTES.md` §3, §8–9):
-//! * 5e-4 for their uniform n = 6000 runs (Fig 4a, 𝓡_f = 20 and 100), whose
-//!   values sit up to 2e-4 above converged ones;
-//! * 3e-3 for Fig 4a at 𝓡_f = 500 (dR = 0.05: 1.30364 against the converged
-//!   1.30090 at λ_E = 1, 2.1e-3);
-//! * 1e-2 for their dR = 0.1 runs (𝓡_f = 500 in Figs 6a and 7), "about
-//!   0.5 % off" with a contact radius of ~10 nodes;
-//! * 2e-3 (the issue's default 0.2 %) everywhere else (n = 5000 with the
-//!   first-order closure of Fig 7), plus, in Fig 8a, the sampling loss of
-//!   their H step of 0.02 at the sharp Bradley-side peaks: 2.8e-3 (see
-//!   [`FIG8_TOL`]).
+//! sweep per reference file (see [`table_specs`](super::table_specs) for
+//! the files and tolerances), compared point by point.
 //!
 //! Points the authors mark invalid (`valid = 0`) or store as NaN (failed
 //! Newton runs) are computed but not compared, and so are points outside
@@ -31,50 +19,18 @@
 //! deeper; the authors' "first decrease" then returns their first step) are
 //! counted in the report instead of compared.
 
-use std::io::Write;
 use std::path::Path;
 
 use tabor_framework::prelude::Scheme;
 use tabor_models::error::ModelError;
 use tabor_models::micro::{sweep, SweepPoint, DEFAULT_SPACING};
-use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::Lj39;
 
+pub use super::table_specs::{specs, Spec, FIG8_TOL};
+
 use super::report::Row;
+use crate::exit::JobError;
 use crate::plot::{line_plot, Axes, Series, Style};
-use crate::reference::{reference_dir, Table};
-use crate::run::JobError;
-
-/// Fig 8a tolerance: 0.2 % plus the sampling loss of their H step of 0.02
-/// at the sharpest (Bradley) peak, |F''| ΔH²/8 = 32 · 0.02²/8 = 1.6e-3 of
-/// F ≈ 2, i.e. 8e-4 relative (F'' = −2 t′(1) = −32 for the rigid membrane).
-pub const FIG8_TOL: f64 = 2.8e-3;
-
-/// Poisson ratio of every authors' run (graphene).
-const NU: f64 = 0.165;
-
-/// One reference file to reproduce.
-#[derive(Clone, Debug)]
-pub struct Spec {
-    /// Figure label (`4a`, `6a`, `7`, `8a`).
-    pub figure: &'static str,
-    /// Reference file name.
-    pub file: String,
-    /// Name of the plotted x quantity.
-    pub x_name: &'static str,
-    /// The plotted x of each point.
-    pub x: Vec<f64>,
-    /// Inputs of each point.
-    pub inputs: Vec<Dimensionless>,
-    /// Their F_c (NaN where not to be compared).
-    pub theirs: Vec<f64>,
-    /// Relative tolerance on F_c.
-    pub tolerance: f64,
-    /// Membrane radius 𝓡_f.
-    pub rf_bar: f64,
-    /// The authors' grid spacing dR (METHOD_NOTES §3).
-    pub grid: f64,
-}
 
 /// A reproduced file: our pull-off per point (`None` where it failed).
 #[derive(Clone, Debug)]
@@ -88,135 +44,6 @@ pub struct Reproduced {
     /// Points outside the model's range: the contact line at the clamp, or
     /// the force maximum deeper than the pressed-in start.
     pub beyond_model: usize,
-}
-
-/// The value after `_key_` in a file name, e.g. `Rf` in `..._Rf_100_...`.
-fn name_value(file: &str, key: &str) -> Result<f64, JobError> {
-    let stem = file.trim_end_matches(".csv");
-    let parts: Vec<&str> = stem.split('_').collect();
-    parts
-        .windows(2)
-        .find(|w| w[0] == key)
-        .and_then(|w| w[1].parse().ok())
-        .ok_or_else(|| JobError::Input(format!("{file}: no `{key}` value in the name")))
-}
-
-/// Reference files whose names start with `prefix`, sorted.
-fn files(prefix: &str) -> Result<Vec<String>, JobError> {
-    let dir = reference_dir();
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .map_err(|e| JobError::Input(format!("{}: {e}", dir.display())))?
-        .filter_map(|e| e.ok()?.file_name().into_string().ok())
-        .filter(|n| n.starts_with(prefix) && n.ends_with(".csv"))
-        .collect();
-    names.sort();
-    Ok(names)
-}
-
-fn input(lambda_e: f64, lambda_t: f64, lambda_p: f64, rf_bar: f64) -> Dimensionless {
-    Dimensionless {
-        lambda_e,
-        lambda_t,
-        lambda_p,
-        rf_bar,
-        nu: NU,
-    }
-}
-
-fn read(file: &str) -> Result<Table, JobError> {
-    Table::read(file).map_err(JobError::Input)
-}
-
-fn column(table: &Table, file: &str, name: &str) -> Result<Vec<f64>, JobError> {
-    table
-        .column(name)
-        .map_err(|e| JobError::Input(format!("{file}: {e}")))
-}
-
-/// The specs of one figure (`4a`, `6a`, `7` or `8a`).
-///
-/// # Errors
-/// [`JobError::Input`] for unreadable or unexpected reference files.
-pub fn specs(figure: &'static str) -> Result<Vec<Spec>, JobError> {
-    let inf = f64::INFINITY;
-    let prefix = match figure {
-        "4a" => "fig4a_Fc_vs_lambdaE",
-        "6a" => "fig6a_Fc_vs_lambdaT",
-        "7" => "fig7_Fc_vs_lambdap",
-        _ => "fig8a_Fc_vs_lambda_",
-    };
-    files(prefix)?
-        .into_iter()
-        .map(|file| {
-            let table = read(&file)?;
-            let rf = name_value(&file, "Rf")?;
-            let theirs = column(&table, &file, "F_c")?;
-            let (x_name, x, inputs, tolerance, valid) = match figure {
-                "4a" => {
-                    let le = column(&table, &file, "lambda_E")?;
-                    let valid = column(&table, &file, "valid")?;
-                    let inputs = le.iter().map(|&l| input(l, inf, inf, rf)).collect();
-                    let tol = if rf >= 500.0 { 3e-3 } else { 5e-4 };
-                    ("lambda_E", le, inputs, tol, valid)
-                }
-                // One sub-parameter varied, λ_E from the file name.
-                "6a" | "7" => {
-                    let le = name_value(&file, "lambdaE")?;
-                    let name = if figure == "6a" {
-                        "lambda_T"
-                    } else {
-                        "lambda_p"
-                    };
-                    let x = column(&table, &file, name)?;
-                    let inputs = x
-                        .iter()
-                        .map(|&v| match figure {
-                            "6a" => input(le, v, inf, rf),
-                            _ => input(le, inf, v, rf),
-                        })
-                        .collect();
-                    let tol = if rf >= 500.0 { 1e-2 } else { 2e-3 };
-                    let n = x.len();
-                    (name, x, inputs, tol, vec![1.0; n])
-                }
-                _ => {
-                    let le = column(&table, &file, "lambda_E")?;
-                    let lt = column(&table, &file, "lambda_T")?;
-                    let lp = column(&table, &file, "lambda_p")?;
-                    let lambda = column(&table, &file, "lambda")?;
-                    let inputs = (0..le.len())
-                        .map(|k| input(le[k], lt[k], lp[k], rf))
-                        .collect();
-                    let n = le.len();
-                    ("lambda", lambda, inputs, FIG8_TOL, vec![1.0; n])
-                }
-            };
-            let theirs = theirs
-                .iter()
-                .zip(&valid)
-                .map(|(&f, &v)| if v == 1.0 { f } else { f64::NAN })
-                .collect();
-            // Their n: 6000 (𝓡_f = 20, 100) and 10000 (500) in Fig 4a, the
-            // script's 14000 in Fig 6a except 5000 at 𝓡_f = 500, 5000 in Figs 7, 8.
-            let n = match (figure, rf >= 500.0) {
-                ("4a", false) => 6000.0,
-                ("4a", true) => 10000.0,
-                ("6a", false) => 14000.0,
-                _ => 5000.0,
-            };
-            Ok(Spec {
-                figure,
-                file,
-                x_name,
-                x,
-                inputs,
-                theirs,
-                tolerance,
-                rf_bar: rf,
-                grid: rf / n,
-            })
-        })
-        .collect()
 }
 
 /// Run one spec: a warm-started sweep, restarted after a failed point
@@ -301,7 +128,7 @@ impl Reproduced {
             ),
         };
         Row {
-            figure: self.spec.figure.into(),
+            figure: self.spec.figure.label().into(),
             item,
             ours: peak(&mut self.ours.iter().flatten().map(|p| p.pull_off.f_c)),
             theirs: peak(&mut self.spec.theirs.iter().copied().filter(|v| v.is_finite())),
@@ -314,35 +141,57 @@ impl Reproduced {
     /// Write `x, lambda, F_c, F_c_error, H_c, F_c_authors` as CSV in `dir`.
     ///
     /// # Errors
-    /// [`JobError::Output`].
+    /// [`JobError`] for an unwritable file.
     pub fn write_csv(&self, dir: &Path) -> Result<(), JobError> {
         let path = dir.join(self.spec.file.replacen("_Fc_", "_tabor_Fc_", 1));
-        let fail = |e: std::io::Error| JobError::Output(format!("{}: {e}", path.display()));
-        let mut w = std::io::BufWriter::new(std::fs::File::create(&path).map_err(fail)?);
-        writeln!(
-            w,
-            "{},lambda,F_c,F_c_error,H_c,F_c_authors",
-            self.spec.x_name
-        )
-        .map_err(fail)?;
-        for (k, p) in self.ours.iter().enumerate() {
-            let (lambda, fc, err, hc) = match p {
+        let rows = self.ours.iter().enumerate().map(|(k, p)| {
+            let nan = f64::NAN;
+            let (lambda, f_c, f_c_error, h_c) = match p {
                 Some(p) => (
                     p.lambda,
                     p.pull_off.f_c,
                     p.pull_off.f_c_error,
                     p.pull_off.h_c,
                 ),
-                None => (self.spec.inputs[k].lambda(), f64::NAN, f64::NAN, f64::NAN),
+                None => (self.spec.inputs[k].lambda(), nan, nan, nan),
             };
-            writeln!(
-                w,
-                "{:.10e},{lambda:.10e},{fc:.12e},{err:.3e},{hc:.8e},{:.10e}",
-                self.spec.x[k], self.spec.theirs[k]
-            )
-            .map_err(fail)?;
-        }
-        Ok(())
+            TableRow {
+                x_name: self.spec.x_name,
+                x: self.spec.x[k],
+                lambda,
+                f_c,
+                f_c_error,
+                h_c,
+                f_c_authors: self.spec.theirs[k],
+            }
+        });
+        crate::output::write_csv(&path, rows)
+    }
+}
+
+/// One CSV row of a reproduced table: `<x>,lambda,F_c,F_c_error,H_c,F_c_authors`.
+struct TableRow {
+    /// Name of the first column.
+    x_name: &'static str,
+    x: f64,
+    lambda: f64,
+    f_c: f64,
+    f_c_error: f64,
+    h_c: f64,
+    f_c_authors: f64,
+}
+
+impl serde::Serialize for TableRow {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut row = serializer.serialize_struct("TableRow", 6)?;
+        row.serialize_field(self.x_name, &self.x)?;
+        row.serialize_field("lambda", &self.lambda)?;
+        row.serialize_field("F_c", &self.f_c)?;
+        row.serialize_field("F_c_error", &self.f_c_error)?;
+        row.serialize_field("H_c", &self.h_c)?;
+        row.serialize_field("F_c_authors", &self.f_c_authors)?;
+        row.end()
     }
 }
 
