@@ -20,7 +20,8 @@
 //! one, so damping always works with a current Jacobian.
 
 use crate::error::{
-    ColumnLocation, NewtonError, NewtonFailure, NewtonReport, RowLocation, SetupError,
+    ColumnLocation, NewtonError, NewtonFailure, NewtonReport, NonFiniteResidual, RowLocation,
+    SetupError,
 };
 use crate::jacobian::Jacobian;
 use crate::linalg::{LinearAlgebra, LinearSolver};
@@ -49,6 +50,19 @@ pub trait NonlinearSystem {
     fn row_location(&self, row: usize) -> RowLocation;
     /// Which unknown column `column` is.
     fn column_location(&self, column: usize) -> ColumnLocation;
+    /// The residual `r` at `u` has a non-finite row: which one and why.
+    /// Default: the first such row. A discretised BVP names the row whose
+    /// state's right-hand side is not finite first, and where.
+    fn non_finite_residual(&self, u: &[f64], r: &[f64]) -> NonFiniteResidual {
+        let _ = u;
+        let row = r.iter().position(|v| !v.is_finite()).unwrap_or(0);
+        NonFiniteResidual {
+            row: self.row_location(row),
+            value: r[row],
+            state: None,
+            x: None,
+        }
+    }
 }
 
 /// Newton options. Defaults are in the `Default` impl right below.
@@ -222,7 +236,8 @@ fn iterate<S: NonlinearSystem>(
     };
     system.residual(&u, &mut r);
     if r.iter().any(|v| !v.is_finite()) {
-        return fail(report, u, NewtonFailure::NonFiniteStart);
+        let at = system.non_finite_residual(&u, &r);
+        return fail(report, u, NewtonFailure::NonFiniteStart(at));
     }
     let mut damping: f64 = 1.0;
     let mut trial = vec![0.0; n];
@@ -241,10 +256,19 @@ fn iterate<S: NonlinearSystem>(
         if !reuse {
             system.jacobian(&u, jac);
             report.jacobians += 1;
-            // The row scales while this Jacobian is in use.
+            // The row scales while this Jacobian is in use. They weight
+            // every entry by a positive factor, so a zero scale is a zero
+            // row and a non-finite one a row with a NaN or infinite entry.
             magnitudes = jac.row_magnitudes(&u, options.absolute_tolerance);
+            if let Some(row) = magnitudes.iter().position(|v| !v.is_finite() || *v == 0.0) {
+                let failure = NewtonFailure::DegenerateRow {
+                    row: system.row_location(row),
+                    non_finite: !magnitudes[row].is_finite(),
+                };
+                return fail(report, u, failure);
+            }
             if let Err(e) = solver.factor(jac, |c| system.column_location(c)) {
-                return fail(report, u, NewtonFailure::Linear(e.to_string()));
+                return fail(report, u, NewtonFailure::Linear(e));
             }
         }
         let (res_norm, worst) = worst_scaled_row(&r, &magnitudes);
@@ -257,7 +281,7 @@ fn iterate<S: NonlinearSystem>(
             _ => {
                 let mut step: Vec<f64> = r.iter().map(|v| -v).collect();
                 if let Err(e) = solver.solve(&mut step) {
-                    return fail(report, u, NewtonFailure::Linear(e.to_string()));
+                    return fail(report, u, NewtonFailure::Linear(e));
                 }
                 step
             }

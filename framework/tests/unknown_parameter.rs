@@ -33,9 +33,10 @@ fn wrong_number_of_free_parameters_is_a_typed_error() {
         matches!(
             err,
             SolveError::Setup(SetupError::Count {
-                needed: 1,
+                conditions: 3,
+                states: 2,
                 free: 0,
-                ..
+                prescribed: 0,
             })
         ),
         "{err}"

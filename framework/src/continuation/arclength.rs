@@ -8,7 +8,7 @@
 //! with `c = W τ` the weighted previous tangent. The same bordered matrix
 //! gives the new tangent: `[F_u F_λ; c^T] τ = e_last`.
 
-use crate::error::{ColumnLocation, LinearSolveError, RowLocation};
+use crate::error::{ColumnLocation, LinearSolveError, NonFiniteResidual, RowLocation};
 use crate::jacobian::Jacobian;
 use crate::linalg::LinearSolver;
 use crate::newton::NonlinearSystem;
@@ -58,6 +58,9 @@ impl<S: NonlinearSystem> NonlinearSystem for Arclength<'_, S> {
     }
     fn column_location(&self, column: usize) -> ColumnLocation {
         self.inner.column_location(column)
+    }
+    fn non_finite_residual(&self, u: &[f64], r: &[f64]) -> NonFiniteResidual {
+        self.inner.non_finite_residual(u, r)
     }
 }
 

@@ -1,6 +1,7 @@
 //! Three-stage Lobatto IIIA collocation (Hermite–Simpson), fourth order, and
 //! the residual error estimate of its C¹ cubic interpolant.
 
+use crate::error::NonFiniteEstimate;
 use crate::mesh::Mesh;
 use crate::model::Model;
 use crate::scalar::Scalar;
@@ -40,12 +41,17 @@ pub(super) fn lobatto_residual<M: Model, D: Scalar>(
 ///
 /// This is the quantity adaptive refinement equidistributes; it is reported
 /// with every solution so that users see how well the mesh resolves it.
+///
+/// # Errors
+/// [`NonFiniteEstimate`] for the first interval whose estimate is NaN or
+/// infinite: it evaluates `f` at the nodes, so a singular term at `x = 0`
+/// needs its limit here even for the box scheme, which never does.
 pub fn residual_estimate<M: Model>(
     model: &M,
     mesh: &Mesh,
     values: &[f64],
     params: &[f64],
-) -> Vec<f64> {
+) -> Result<Vec<f64>, NonFiniteEstimate> {
     let m = model.states();
     let x = mesh.nodes();
     let mut f = vec![0.0; values.len()];
@@ -77,7 +83,18 @@ pub fn residual_estimate<M: Model>(
                     .map(|j| ((dy[j] - fy[j]) / (1.0 + fy[j].abs())).powi(2))
                     .sum();
             }
-            (0.5 * (32.0 / 45.0 * squares[1] + 49.0 / 90.0 * (squares[0] + squares[2]))).sqrt()
+            let value =
+                (0.5 * (32.0 / 45.0 * squares[1] + 49.0 / 90.0 * (squares[0] + squares[2]))).sqrt();
+            if value.is_finite() {
+                Ok(value)
+            } else {
+                Err(NonFiniteEstimate {
+                    interval: i,
+                    a: x[i],
+                    b: x[i + 1],
+                    value,
+                })
+            }
         })
         .collect()
 }

@@ -67,7 +67,7 @@ impl LinearSolver {
                     location: locate(column),
                 })
         } else {
-            self.sparse.factor(jac)
+            self.sparse.factor(jac, locate)
         }
     }
 

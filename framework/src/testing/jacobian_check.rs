@@ -8,6 +8,12 @@ use crate::newton::NonlinearSystem;
 /// of `system` at `u` and a central finite-difference Jacobian, entry by
 /// entry, relative to `max(1, |entry|)` scaled by the row's largest entry.
 ///
+/// The step for unknown `u_j` is `h = 10⁻⁶ max(|u_j|, 1)`: central
+/// differences then err by about `h²` (truncation) plus `ε/h ≈ 2·10⁻¹⁰`
+/// (rounding), relative. The floor at 1 keeps an unknown that is zero (a
+/// flat start) from a step so small that its rounding error looks like a
+/// mismatch (`h = 10⁻⁹` gave 10⁻⁷).
+///
 /// Every model gets this check for free (russell's `System::check_ggu`).
 pub fn check_jacobian<S: NonlinearSystem>(system: &S, u: &[f64]) -> f64 {
     let n = system.unknowns();
@@ -27,7 +33,7 @@ pub fn check_jacobian<S: NonlinearSystem>(system: &S, u: &[f64]) -> f64 {
     let (mut rp, mut rm) = (vec![0.0; rows], vec![0.0; rows]);
     let mut worst = 0.0_f64;
     for c in 0..n {
-        let h = 1e-6 * u[c].abs().max(1e-3);
+        let h = 1e-6 * u[c].abs().max(1.0);
         up[c] = u[c] + h;
         system.residual(&up, &mut rp);
         up[c] = u[c] - h;

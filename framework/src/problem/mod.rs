@@ -1,14 +1,24 @@
 //! [`BvpProblem`]: a model, a discretisation scheme and a mesh, with the
-//! parameters split into fixed and free; its discrete system; [`Solution`].
+//! parameters split into fixed and free; its discrete system
+//! ([`Discretised`]), its [`Solution`]s and adaptive mesh refinement
+//! ([`BvpProblem::solve_adaptive`]).
+
+mod adaptive;
+mod solution;
+mod system;
+
+pub use adaptive::{AdaptiveError, Refined};
+pub use solution::Solution;
+pub use system::Discretised;
 
 use crate::augmented::Augmented;
-use crate::discretise::{residual_estimate, Scheme};
-use crate::error::{ColumnLocation, MeshError, RowLocation, SetupError, SolveError};
-use crate::jacobian::{Assembly, Jacobian};
+use crate::discretise::Scheme;
+use crate::error::{MeshError, SetupError, SolveError};
+use crate::jacobian::Assembly;
 use crate::linalg::LinearSolver;
 use crate::mesh::Mesh;
 use crate::model::Model;
-use crate::newton::{self, NewtonOptions, NonlinearSystem};
+use crate::newton::{self, NewtonOptions};
 
 /// A boundary value problem ready to be solved or continued.
 #[derive(Clone, Debug)]
@@ -174,20 +184,22 @@ impl<M: Model> BvpProblem<M> {
         Ok(())
     }
 
-    /// Check that boundary rows and unknowns balance.
+    /// Check that boundary rows and unknowns balance: the model's boundary
+    /// rows and one per prescribed output against its states and the free
+    /// parameters (integrals add a state and a row each, which balance).
     ///
     /// # Errors
     /// [`SetupError::Count`].
     pub fn check(&self) -> Result<(), SetupError> {
-        let conditions = self.model.boundary_conditions();
-        let states = self.model.states();
-        let needed = conditions.saturating_sub(states);
-        if conditions < states || needed != self.free.len() {
+        let inner = &self.model.inner;
+        let (conditions, states) = (inner.boundary_conditions(), inner.states());
+        let prescribed = self.model.prescribed.len();
+        if conditions + prescribed != states + self.free.len() {
             return Err(SetupError::Count {
                 conditions,
                 states,
-                needed,
                 free: self.free.len(),
+                prescribed,
             });
         }
         Ok(())
@@ -333,206 +345,5 @@ impl<M: Model> BvpProblem<M> {
             newton_iterations: 0,
             newton_residual: f64::NAN,
         }
-    }
-
-    /// Per-interval residual error estimate of a solution on its own mesh.
-    pub fn residual_estimate(&self, solution: &Solution) -> Vec<f64> {
-        residual_estimate(
-            &self.model,
-            &solution.mesh,
-            &solution.values,
-            &solution.params,
-        )
-    }
-
-    /// Solve, then refine the mesh where the residual estimate exceeds
-    /// `tolerance`, until it does nowhere (or `max_nodes` would be exceeded).
-    /// Intervals are split in two, or three where the estimate is above
-    /// `100 × tolerance` (scipy's rule). Returns the solution and its final
-    /// maximal estimate; the mesh of `self` is updated.
-    ///
-    /// # Errors
-    /// As [`BvpProblem::solve`].
-    pub fn solve_adaptive(
-        &mut self,
-        guess: &Guess,
-        options: &NewtonOptions,
-        tolerance: f64,
-        max_nodes: usize,
-    ) -> Result<(Solution, f64), SolveError> {
-        let mut solution = self.solve(guess, options)?;
-        loop {
-            let estimate = self.residual_estimate(&solution);
-            let worst = estimate.iter().cloned().fold(0.0, f64::max);
-            let pieces: Vec<usize> = estimate
-                .iter()
-                .map(|&e| {
-                    if e > 100.0 * tolerance {
-                        3
-                    } else if e > tolerance {
-                        2
-                    } else {
-                        1
-                    }
-                })
-                .collect();
-            let added: usize = pieces.iter().map(|p| p - 1).sum();
-            if added == 0 || self.mesh.nodes().len() + added > max_nodes {
-                return Ok((solution, worst));
-            }
-            self.mesh = self.mesh.split(&pieces);
-            solution = self.solve(&Guess::Solution(&solution), options)?;
-        }
-    }
-}
-
-/// The discrete system of a [`BvpProblem`] for a given set of active parameters.
-pub struct Discretised<'a, M: Model> {
-    problem: &'a BvpProblem<M>,
-    assembly: Assembly<'a, Augmented<M>>,
-}
-
-impl<M: Model> Discretised<'_, M> {
-    /// Number of residual rows (interval rows and boundary rows).
-    pub fn equations(&self) -> usize {
-        let m = self.problem.model.states();
-        self.problem.mesh.intervals() * m + self.problem.model.boundary_conditions()
-    }
-
-    /// Number of unknowns (nodal values and active parameters).
-    pub fn columns(&self) -> usize {
-        (self.problem.mesh.intervals() + 1) * self.problem.model.states()
-            + self.assembly.active.len()
-    }
-}
-
-impl<M: Model> NonlinearSystem for Discretised<'_, M> {
-    fn unknowns(&self) -> usize {
-        self.columns()
-    }
-
-    fn new_jacobian(&self) -> Jacobian {
-        self.reshape_jacobian(Jacobian::default())
-    }
-    fn reshape_jacobian(&self, spare: Jacobian) -> Jacobian {
-        spare.reshaped(
-            self.problem.model.states(),
-            self.problem.mesh.intervals(),
-            self.assembly.active.len(),
-            self.problem.model.boundary_conditions(),
-        )
-    }
-
-    fn residual(&self, u: &[f64], r: &mut [f64]) {
-        self.assembly.residual(u, r);
-    }
-
-    fn jacobian(&self, u: &[f64], jac: &mut Jacobian) {
-        self.assembly.jacobian(u, jac);
-    }
-
-    fn jacobian_product(&self, u: &[f64], v: &[f64], out: &mut [f64]) {
-        self.assembly.jacobian_product(u, v, out);
-    }
-
-    fn row_location(&self, row: usize) -> RowLocation {
-        let m = self.problem.model.states();
-        let n = self.problem.mesh.intervals();
-        if row < n * m {
-            RowLocation::Interval {
-                interval: row / m,
-                x: self.problem.mesh.nodes()[row / m],
-                equation: row % m,
-            }
-        } else if row < self.equations() {
-            RowLocation::Boundary { index: row - n * m }
-        } else {
-            RowLocation::Extra {
-                index: row - self.equations(),
-            }
-        }
-    }
-
-    fn column_location(&self, column: usize) -> ColumnLocation {
-        let m = self.problem.model.states();
-        let nodes = self.problem.mesh.nodes();
-        if column < nodes.len() * m {
-            ColumnLocation::Node {
-                node: column / m,
-                x: nodes[column / m],
-                state: column % m,
-            }
-        } else {
-            let s = column - nodes.len() * m;
-            let name = self
-                .assembly
-                .active
-                .get(s)
-                .map(|&i| self.problem.names[i].clone())
-                .unwrap_or_default();
-            ColumnLocation::Parameter { name }
-        }
-    }
-}
-
-/// A solution on a mesh.
-#[derive(Clone, Debug, serde::Serialize)]
-pub struct Solution {
-    /// The mesh.
-    pub mesh: Mesh,
-    /// States per node (model states and integrals).
-    pub states: usize,
-    /// Node-major values: `values[i * states + j]` is state `j` at node `i`.
-    pub values: Vec<f64>,
-    /// Parameter names.
-    pub parameter_names: Vec<String>,
-    /// All parameter values (free ones as solved).
-    pub params: Vec<f64>,
-    /// Output names.
-    pub output_names: Vec<String>,
-    /// Output values.
-    pub outputs: Vec<f64>,
-    /// Newton iterations used.
-    pub newton_iterations: usize,
-    /// Final scaled residual norm of the Newton run.
-    pub newton_residual: f64,
-}
-
-impl Solution {
-    /// State `j` at every node.
-    pub fn state(&self, j: usize) -> Vec<f64> {
-        self.values
-            .iter()
-            .skip(j)
-            .step_by(self.states)
-            .copied()
-            .collect()
-    }
-
-    /// All states at `x`, linearly interpolated (a starting guess on another mesh).
-    pub fn at(&self, x: f64) -> Vec<f64> {
-        let i = self.mesh.locate(x);
-        let nodes = self.mesh.nodes();
-        let t = ((x - nodes[i]) / (nodes[i + 1] - nodes[i])).clamp(0.0, 1.0);
-        let m = self.states;
-        (0..m)
-            .map(|j| (1.0 - t) * self.values[i * m + j] + t * self.values[(i + 1) * m + j])
-            .collect()
-    }
-
-    /// A parameter by name.
-    pub fn parameter(&self, name: &str) -> Option<f64> {
-        self.parameter_names
-            .iter()
-            .position(|n| n == name)
-            .map(|i| self.params[i])
-    }
-
-    /// An output by name.
-    pub fn output(&self, name: &str) -> Option<f64> {
-        self.output_names
-            .iter()
-            .position(|n| n == name)
-            .map(|i| self.outputs[i])
     }
 }
