@@ -51,15 +51,15 @@ pub use scalar::Scalar;
 /// The names most programs need.
 pub mod prelude {
     pub use crate::continuation::{
-        Branch, BranchPoint, ContinuationOptions, Natural, Palc, SpecialKind, SpecialPoint,
-        StopReason,
+        fold, fold_curve, Bounds, Branch, BranchPoint, ContinuationOptions, Direction, Location,
+        Natural, Palc, SpecialKind, SpecialPoint, StepControl, StopReason,
     };
     pub use crate::discretise::Scheme;
     pub use crate::error::{NewtonError, SetupError, SolveError};
     pub use crate::mesh::Mesh;
     pub use crate::model::{Model, Parameter};
     pub use crate::newton::NewtonOptions;
-    pub use crate::observe::{Flow, Observer};
+    pub use crate::observe::{Flow, Observer, OnPoint};
     pub use crate::problem::{BvpProblem, Guess, Solution};
     pub use crate::scalar::Scalar;
 }

@@ -108,6 +108,15 @@ impl NewtonOptions {
     /// [`SetupError::OutOfRange`] naming the field (`newton.<field>`), its
     /// value and the range.
     pub fn validate(&self) -> Result<(), SetupError> {
+        self.validate_as("newton")
+    }
+
+    /// [`NewtonOptions::validate`] for options known as `name` (fields
+    /// reported as `<name>.<field>`).
+    ///
+    /// # Errors
+    /// [`SetupError::OutOfRange`].
+    pub fn validate_as(&self, name: &str) -> Result<(), SetupError> {
         let checks: [(&str, f64, bool, &str); 6] = [
             (
                 "max_iterations",
@@ -149,7 +158,7 @@ impl NewtonOptions {
         for (field, value, ok, range) in checks {
             if !ok || value.is_nan() {
                 return Err(SetupError::OutOfRange {
-                    name: format!("newton.{field}"),
+                    name: format!("{name}.{field}"),
                     value,
                     range: range.to_string(),
                 });

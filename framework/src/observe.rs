@@ -78,8 +78,10 @@ impl<A: Observer, B: Observer> Observer for (A, B) {
     }
 }
 
-/// An observer from a closure called on every point.
-pub struct OnPoint<F>(pub F);
+/// An observer from a closure called on every point. The bound on the
+/// struct lets the closure's argument types be inferred:
+/// `OnPoint(|point, solution| Flow::Continue)`.
+pub struct OnPoint<F: FnMut(&BranchPoint, &Solution) -> Flow>(pub F);
 
 impl<F: FnMut(&BranchPoint, &Solution) -> Flow> Observer for OnPoint<F> {
     fn on_point(&mut self, point: &BranchPoint, solution: &Solution) -> Flow {

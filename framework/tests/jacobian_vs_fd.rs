@@ -60,7 +60,7 @@ fn every_framework_model() {
 fn extended_fold_system() {
     let mesh = Mesh::uniform(0.0, 1.0, 8).unwrap();
     let problem = BvpProblem::new(Gelfand, Scheme::Collocation, mesh).unwrap();
-    let extended = extended_problem(&problem, 0).unwrap();
+    let extended = extended_problem(&problem, "lambda").unwrap();
     let active = extended.free_parameters().to_vec();
     let system = extended.discretised(&active);
     let mut u = random(system.columns(), 7);

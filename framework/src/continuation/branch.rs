@@ -3,6 +3,7 @@
 use std::io::Write;
 
 use super::fold::LocatedFold;
+use crate::error::{LinearSolveError, NewtonError, SetupError, SolveError};
 
 /// One accepted point of a branch.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -166,22 +167,56 @@ impl Branch {
     }
 }
 
-/// A continuation run that failed: the branch so far and the diagnosis.
+/// Why a continuation run failed.
 #[derive(Debug, Clone, thiserror::Error)]
-#[error("continuation failed after {} points at {}: {reason} (step {ds:.3e})", .branch.points.len(), last_parameter(.branch))]
+#[non_exhaustive]
+pub enum ContinuationFailure {
+    /// The run could not start: an option, a name or the parameter is wrong.
+    #[error(transparent)]
+    Setup(#[from] SetupError),
+    /// The bordered system has no tangent (it is singular there).
+    #[error("no tangent: {0}")]
+    NoTangent(LinearSolveError),
+    /// The corrector failed at every step down to the smallest.
+    #[error("the corrector failed at the smallest step: {0}")]
+    Corrector(NewtonError),
+    /// Natural continuation's Newton failed at the smallest parameter step,
+    /// typically at a fold (which only pseudo-arclength continuation passes).
+    #[error("Newton failed at the smallest parameter step (a fold is likely near): {0}")]
+    NaturalStep(SolveError),
+}
+
+/// A continuation run that failed: the branch so far and the diagnosis.
+#[derive(Debug, Clone)]
 pub struct ContinuationError {
     /// Everything computed before the failure.
     pub branch: Branch,
     /// What went wrong.
-    pub reason: String,
-    /// The step size at the failure.
+    pub reason: ContinuationFailure,
+    /// The step size at the failure (0 if the run did not start).
     pub ds: f64,
 }
 
-fn last_parameter(branch: &Branch) -> String {
-    branch
-        .points
-        .last()
-        .map(|p| format!("{} = {}", branch.parameter_name, p.parameter))
-        .unwrap_or_else(|| "the start".into())
+impl std::fmt::Display for ContinuationError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let branch = &self.branch;
+        match branch.points.last() {
+            None => write!(f, "continuation could not start: {}", self.reason),
+            Some(last) => write!(
+                f,
+                "continuation failed after {} points, the last at {} = {}, with step {:.3e}: {}",
+                branch.points.len(),
+                branch.parameter_name,
+                last.parameter,
+                self.ds,
+                self.reason
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ContinuationError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(&self.reason)
+    }
 }

@@ -18,7 +18,7 @@
 use num_dual::Dual;
 
 use crate::augmented::Augmented;
-use crate::error::SolveError;
+use crate::error::{SetupError, SolveError};
 use crate::model::{Model, Parameter};
 use crate::newton::NewtonOptions;
 use crate::problem::{BvpProblem, Guess, Solution};
@@ -142,14 +142,18 @@ pub struct LocatedFold {
     pub extended: Solution,
 }
 
-/// Build the extended problem of `problem` for a fold in parameter `lambda`,
-/// starting from nodal values `values` (all states), the free-parameter and
-/// fold-parameter values `params` (all of them) and the null-vector guess
-/// `phi` (nodal part, then one entry per free parameter).
+/// The extended problem of `problem` for a fold in the parameter named
+/// `parameter`: the free parameters of `problem`, `parameter` and one
+/// null-vector component per free parameter (named `phi:<name>`) are its
+/// unknowns, all at the values of `problem` (the components at 0).
+///
+/// # Errors
+/// [`SetupError::UnknownParameter`] if `problem` has no parameter `parameter`.
 pub fn extended_problem<M: Model + Clone>(
     problem: &BvpProblem<M>,
-    lambda: usize,
-) -> Result<BvpProblem<FoldModel<M>>, crate::error::SetupError> {
+    parameter: &str,
+) -> Result<BvpProblem<FoldModel<M>>, SetupError> {
+    let lambda = problem.index(parameter)?;
     let free = problem.free_parameters().to_vec();
     let fold = FoldModel::new(problem.model().clone(), free.clone());
     let mut extended = BvpProblem::new(fold, problem.scheme, problem.mesh.clone())?;
@@ -202,16 +206,18 @@ pub fn extended_guess(
     (out, phi_p.iter().map(|v| v * scale).collect())
 }
 
-/// Locate a fold of `problem` in parameter `lambda` by Newton on the extended
-/// system, from a nearby point `u` of the branch (nodal values, free
-/// parameters, then `lambda`, as in the continuation's unknown vector) and the
-/// tangent `tangent` there (same layout; its `lambda` component is ignored).
+/// Locate a fold of `problem` in the parameter named `parameter` by Newton
+/// on the extended system, from a nearby point `u` of the branch (nodal
+/// values, free parameters, then `parameter`, as in the continuation's
+/// unknown vector) and the tangent `tangent` there (same layout; its last
+/// component is ignored). `options` are those of the location (see
+/// [`ContinuationOptions::location`](super::ContinuationOptions::location)).
 ///
 /// # Errors
-/// [`SolveError`] if the extended Newton fails.
+/// [`SolveError`] for an unknown name or if the extended Newton fails.
 pub fn locate_fold<M: Model + Clone>(
     problem: &BvpProblem<M>,
-    lambda: usize,
+    parameter: &str,
     u: &[f64],
     tangent: &[f64],
     options: &NewtonOptions,
@@ -220,7 +226,8 @@ pub fn locate_fold<M: Model + Clone>(
     let nodes = problem.mesh.nodes();
     let n_nodal = nodes.len() * m;
     let k = problem.free_parameters().len();
-    let mut extended = extended_problem(problem, lambda)?;
+    let lambda = problem.index(parameter)?;
+    let mut extended = extended_problem(problem, parameter)?;
     let n_inner = problem.parameter_names().len();
     let (values, phi_p) = extended_guess(
         nodes,
@@ -239,19 +246,21 @@ pub fn locate_fold<M: Model + Clone>(
     Ok(from_extended(problem, lambda, solution))
 }
 
-/// Re-solve a located fold on the mesh of `problem` (e.g. a refined mesh),
-/// starting from the extended solution of `located` interpolated onto it:
-/// the second mesh of a two-mesh error estimate.
+/// Re-solve a fold in the parameter named `parameter`, located on another
+/// mesh or at nearby parameters, on the mesh of `problem` (e.g. a refined
+/// mesh), starting from the extended solution of `located` interpolated
+/// onto it: the second mesh of a two-mesh error estimate.
 ///
 /// # Errors
-/// [`SolveError`] if the extended Newton fails.
+/// [`SolveError`] for an unknown name or if the extended Newton fails.
 pub fn relocate<M: Model + Clone>(
     problem: &BvpProblem<M>,
-    lambda: usize,
+    parameter: &str,
     located: &LocatedFold,
     options: &NewtonOptions,
 ) -> Result<LocatedFold, SolveError> {
-    let mut extended = extended_problem(problem, lambda)?;
+    let lambda = problem.index(parameter)?;
+    let mut extended = extended_problem(problem, parameter)?;
     extended.set_values(&located.extended.params);
     let solution = extended.solve(&Guess::Solution(&located.extended), options)?;
     Ok(from_extended(problem, lambda, solution))
@@ -304,6 +313,5 @@ pub fn relocate_extremum<M: Model + Clone>(
     let value = located.solution.output(output).unwrap_or(f64::NAN);
     prescribed.prescribe(output, value)?;
     prescribed.free(parameter)?;
-    let target = prescribed.index(output)?;
-    relocate(&prescribed, target, located, options)
+    relocate(&prescribed, output, located, options)
 }

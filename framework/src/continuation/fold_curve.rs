@@ -7,6 +7,7 @@ use super::branch::{Branch, ContinuationError, SpecialKind};
 use super::fold::{extended_problem, LocatedFold};
 use super::options::ContinuationOptions;
 use super::palc::Palc;
+use crate::error::SetupError;
 use crate::model::Model;
 use crate::observe::Observer;
 use crate::problem::BvpProblem;
@@ -25,15 +26,12 @@ pub fn run<M: Model + Clone, O: Observer>(
     options: &ContinuationOptions,
     observer: &mut O,
 ) -> Result<Branch, ContinuationError> {
-    let setup = |reason: String| ContinuationError {
+    let setup = |e: SetupError| ContinuationError {
         branch: Branch::new(second.to_string(), Vec::new(), Vec::new()),
-        reason,
+        reason: e.into(),
         ds: 0.0,
     };
-    let lambda = problem
-        .index(fold_parameter)
-        .map_err(|e| setup(e.to_string()))?;
-    let mut extended = extended_problem(problem, lambda).map_err(|e| setup(e.to_string()))?;
+    let mut extended = extended_problem(problem, fold_parameter).map_err(setup)?;
     extended.set_values(&fold.extended.params);
     let mut branch = Palc.run(&extended, &fold.extended, second, options, observer)?;
     for special in &mut branch.specials {

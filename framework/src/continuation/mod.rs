@@ -4,14 +4,17 @@
 
 mod arclength;
 mod branch;
+mod extremum;
 pub mod fold;
 pub mod fold_curve;
 mod natural;
 mod options;
 mod palc;
+mod run;
 
 pub use branch::{
-    Branch, BranchPoint, ContinuationError, Location, SpecialKind, SpecialPoint, StopReason,
+    Branch, BranchPoint, ContinuationError, ContinuationFailure, Location, SpecialKind,
+    SpecialPoint, StopReason,
 };
 pub use natural::Natural;
 pub use options::{Bounds, ContinuationOptions, Direction, Folds, StepControl};

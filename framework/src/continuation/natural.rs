@@ -3,7 +3,7 @@
 //! failure and growing it back after successes. It cannot pass a fold;
 //! use [`crate::continuation::Palc`] for that.
 
-use super::branch::{Branch, BranchPoint, ContinuationError, StopReason};
+use super::branch::{Branch, BranchPoint, ContinuationError, ContinuationFailure, StopReason};
 use super::options::{ContinuationOptions, Direction};
 use crate::model::Model;
 use crate::observe::{Flow, Observer};
@@ -34,10 +34,17 @@ impl Natural {
             .map(|&i| names[i].clone())
             .collect();
         let mut branch = Branch::new(parameter.to_string(), free_names, problem.model().outputs());
-        let fail =
-            |branch: Branch, reason: String, ds: f64| ContinuationError { branch, reason, ds };
-        if let Err(e) = options.validate() {
-            return Err(fail(branch, e.to_string(), 0.0));
+        let fail = |branch: Branch, reason: ContinuationFailure, ds: f64| ContinuationError {
+            branch,
+            reason,
+            ds,
+        };
+        let checked = options
+            .validate()
+            .and_then(|()| options.check_names(&branch.output_names))
+            .and_then(|()| problem.index(parameter).map(|_| ()));
+        if let Err(e) = checked {
+            return Err(fail(branch, e.into(), 0.0));
         }
         let mut problem = problem.clone();
         problem.set_values(&start.params);
@@ -50,29 +57,25 @@ impl Natural {
         let mut previous: Option<Solution> = None;
         let mut current = start.clone();
         let free_indices = problem.free_parameters().to_vec();
-        let point_of = |s: &Solution, ds: f64| -> Result<BranchPoint, String> {
+        let point_of = |s: &Solution, ds: f64| -> BranchPoint {
             let free = free_indices.iter().map(|&i| s.params[i]).collect();
-            Ok(BranchPoint {
-                parameter: s.parameter(parameter).ok_or("unknown parameter")?,
+            BranchPoint {
+                parameter: s.parameter(parameter).unwrap_or(f64::NAN),
                 free,
                 outputs: s.outputs.clone(),
                 tangent_parameter: sign,
                 ds,
                 newton_iterations: s.newton_iterations,
                 stable: options.start_stable,
-            })
+            }
         };
-        let point = point_of(&current, 0.0).map_err(|e| fail(branch.clone(), e, ds))?;
+        let point = point_of(&current, 0.0);
         let mut flow = observer.on_point(&point, &current);
         branch.points.push(point);
         while flow == Flow::Continue && branch.points.len() <= options.max_steps {
             let value = current.parameter(parameter).unwrap_or(f64::NAN) + sign * ds;
-            if problem.set(parameter, value).is_err() {
-                return Err(fail(
-                    branch,
-                    format!("cannot set {parameter} = {value}"),
-                    ds,
-                ));
+            if let Err(e) = problem.set(parameter, value) {
+                return Err(fail(branch, e.into(), ds));
             }
             let guess: Vec<f64> = match &previous {
                 Some(p) if p.values.len() == current.values.len() => current
@@ -85,7 +88,7 @@ impl Natural {
             };
             match problem.solve(&Guess::Values(&guess), &options.newton) {
                 Ok(next) => {
-                    let point = point_of(&next, ds).map_err(|e| fail(branch.clone(), e, ds))?;
+                    let point = point_of(&next, ds);
                     flow = observer.on_point(&point, &next);
                     let out_of_bounds = point.parameter < options.bounds.parameter_min
                         || point.parameter > options.bounds.parameter_max;
@@ -104,11 +107,7 @@ impl Natural {
                     previous = None;
                     if ds < options.step.min {
                         observer.on_finish(&branch);
-                        return Err(fail(
-                            branch,
-                            format!("Newton failed (a fold is likely near): {e}"),
-                            ds,
-                        ));
+                        return Err(fail(branch, ContinuationFailure::NaturalStep(e), ds));
                     }
                 }
             }

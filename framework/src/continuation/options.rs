@@ -94,6 +94,15 @@ impl Default for Bounds {
 pub struct ContinuationOptions {
     /// The corrector's Newton options.
     pub newton: NewtonOptions,
+    /// Newton options of fold and extremum location on the extended
+    /// system, separate from the corrector's: a located point should be
+    /// the fold of the discrete problem to rounding, not to the corrector's
+    /// tolerance. The default takes a fresh Jacobian every iteration
+    /// (`jacobian_reuse = 0`), so that convergence stays quadratic and the
+    /// last step (below `relative_tolerance = 1e-10`) leaves an error near
+    /// its square, with a budget of 40 iterations for starts a long step
+    /// from the fold.
+    pub location: NewtonOptions,
     /// Step-size control.
     pub step: StepControl,
     /// Bounds that end the run.
@@ -119,6 +128,12 @@ impl Default for ContinuationOptions {
         Self {
             newton: NewtonOptions {
                 max_iterations: 10,
+                ..NewtonOptions::default()
+            },
+            location: NewtonOptions {
+                max_iterations: 40,
+                relative_tolerance: 1e-10,
+                jacobian_reuse: 0.0,
                 ..NewtonOptions::default()
             },
             step: StepControl::default(),
@@ -187,7 +202,39 @@ impl ContinuationOptions {
                 return Err(range_error(field, value, range));
             }
         }
-        self.newton.validate()
+        self.newton.validate()?;
+        self.location.validate_as("location")
+    }
+
+    /// Check every output name in the options (`bounds.outputs`,
+    /// `extrema`, `step.guarded_outputs`) against the model's `outputs`.
+    ///
+    /// # Errors
+    /// [`SetupError::UnknownOutputIn`] naming the option, the name and the
+    /// valid names.
+    pub fn check_names(&self, outputs: &[String]) -> Result<(), SetupError> {
+        let named = self
+            .bounds
+            .outputs
+            .iter()
+            .map(|(name, _, _)| ("bounds.outputs", name))
+            .chain(self.extrema.iter().map(|name| ("extrema", name)))
+            .chain(
+                self.step
+                    .guarded_outputs
+                    .iter()
+                    .map(|name| ("step.guarded_outputs", name)),
+            );
+        for (option, name) in named {
+            if !outputs.contains(name) {
+                return Err(SetupError::UnknownOutputIn {
+                    option: option.to_string(),
+                    name: name.clone(),
+                    known: outputs.join(", "),
+                });
+            }
+        }
+        Ok(())
     }
 }
 

@@ -206,12 +206,7 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
                 problem.mesh.clone(),
                 newton,
             ),
-            PullOffKind::JumpOut => {
-                let delta = problem
-                    .index("delta")
-                    .map_err(tabor_framework::error::SolveError::from)?;
-                relocate(problem, delta, located, newton)
-            }
+            PullOffKind::JumpOut => relocate(problem, "delta", located, newton),
         }
     }
 
