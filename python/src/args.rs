@@ -82,6 +82,7 @@ pub fn law(text: Option<&str>) -> Result<LawSpec, Failure> {
         let message = match e {
             LawSpecError::Unknown(_) => format!("law = {text:?} is not one of {LAW_SPELLINGS}"),
             LawSpecError::Parameter(p) => format!("law = {text:?}: {p}"),
+            LawSpecError::Table(t) => format!("law = {text:?}: {t}"),
         };
         Failure::Input(message, Some("law".into()))
     })
