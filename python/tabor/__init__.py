@@ -60,7 +60,9 @@ _MICRO_DOC = """
         Poisson ratio in (−1, 0.5), default 0.165 (graphene).
     law : str, optional
         Traction law: ``"lj-3-9"`` (default, eq. 2.3), ``"lj:N,M"``
-        (Lennard-Jones N–M) or ``"morse:RANGE"``."""
+        (Lennard-Jones N–M), ``"morse:RANGE"``, ``"rydberg:RANGE"`` (ranges
+        in units of z0) or ``"table:FILE.csv"`` (a measured or computed law,
+        columns ``G,t`` or ``g_m,traction_Pa``; see docs/adding-a-law.md)."""
 
 
 def _doc(function: Callable[..., Any]) -> Callable[..., Any]:

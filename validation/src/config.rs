@@ -26,7 +26,8 @@ z0 = "1 nm"           # LJ equilibrium spacing
 t_pre = "0 N/m"       # pretension (optional)
 p = "0 Pa"            # pressure (Pa, kPa, MPa; optional)
 nu = 0.165            # Poisson ratio (optional, graphene)
-law = "lj-3-9"        # traction law (optional): lj-3-9, lj:N,M or morse:RANGE
+law = "lj-3-9"        # traction law (optional): lj-3-9, lj:N,M, morse:RANGE,
+                      # rydberg:RANGE or table:FILE.csv
 # tol = 1e-6          # relative tolerance on F_c (optional; not with [sweep])
 
 # lambda_e = 10.0     # dimensionless input instead of the block above

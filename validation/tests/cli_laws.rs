@@ -155,3 +155,45 @@ fn bradley_gives_two_and_the_pressurized_value() {
     assert_eq!(text.lines().next(), Some("H,F_rigid,F_pressurized"));
     assert_eq!(text.lines().count(), 522);
 }
+
+/// `curve` with a law other than LJ runs its branch through the pull-off
+/// (H_c = 33.7): the largest force on the stable points is the pull-off's,
+/// from below, to the spacing of the branch's points. The branch ends at
+/// H = 36: further on, the corrector of a Morse or Rydberg branch stalls
+/// (docs/notes.md, "Known limitations").
+#[test]
+fn rydberg_curve_peaks_at_its_pull_off() {
+    let law = [
+        "--lambda-e",
+        "1",
+        "--rf-bar",
+        "100",
+        "--law",
+        "rydberg:0.5",
+        "--h-max",
+        "36",
+    ];
+    let pulloff = json(&[&["pulloff", "--json"][..], &law[..6]].concat());
+    let f_c = pulloff["F_c"].as_f64().unwrap();
+    let error = pulloff["F_c_error"].as_f64().unwrap();
+    let dir = scratch("cli-laws-rydberg-curve");
+    let out = dir.join("c.csv").display().to_string();
+    let (code, _, err) = tabor(&[&["curve", "--out", &out][..], &law].concat());
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("H,F,stable"));
+    let rows: Vec<(f64, f64, bool)> = lines
+        .map(|l| {
+            let v: Vec<&str> = l.split(',').collect();
+            (v[0].parse().unwrap(), v[1].parse().unwrap(), v[2] == "1")
+        })
+        .collect();
+    let peak = rows
+        .iter()
+        .filter(|r| r.2)
+        .map(|r| r.1)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(peak <= f_c + error, "peak {peak} above F_c = {f_c} ± {error}");
+    assert!(peak > f_c * (1.0 - 1e-3), "peak {peak} far below F_c = {f_c}");
+}

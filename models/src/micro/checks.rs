@@ -160,3 +160,39 @@ pub(crate) fn check<L: TractionLaw, S: Structure>(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::micro::DEFAULT_SPACING;
+    use crate::tabor::Dimensionless;
+    use crate::traction::Lj39;
+
+    /// A pull-off that passes every check fails the gap check, and only
+    /// it, once its centre is pushed through the sphere (`V = R²/2 − G`
+    /// raised to give G = −0.5 at R = 0).
+    #[test]
+    fn a_membrane_through_the_sphere_is_refused() {
+        let input = Dimensionless {
+            lambda_e: 1.0,
+            lambda_t: f64::INFINITY,
+            lambda_p: f64::INFINITY,
+            rf_bar: 100.0,
+            nu: 0.165,
+        };
+        let problem =
+            MicroProblem::rescaled(Lj39, &input, DEFAULT_SPACING, Scheme::Collocation).unwrap();
+        let mut pull = problem.pull_off(&mut ()).unwrap();
+        let passed = check(&problem, &pull);
+        assert!(passed.is_ok(), "{passed:?}");
+        assert!(smallest_gap(&problem, &pull.solution) > 0.5);
+        pull.solution.values[0] = 0.5;
+        match check(&problem, &pull) {
+            Err(ModelError::Unverified { check, detail }) => {
+                assert_eq!(check, "positive gap");
+                assert!(detail.contains("G = -5.000e-1"), "{detail}");
+            }
+            other => panic!("expected the gap check to fail, got {other:?}"),
+        }
+    }
+}

@@ -177,7 +177,7 @@ pub struct Params {
     /// LJ equilibrium spacing z0, m.
     #[arg(long, allow_hyphen_values = true)]
     z0: Option<f64>,
-    /// Traction law: lj-3-9 (default), lj:N,M (Lennard-Jones N-M) or morse:RANGE.
+    /// Traction law: lj-3-9 (default), lj:N,M (Lennard-Jones N-M), morse:RANGE, rydberg:RANGE or table:FILE.csv (columns G,t or g_m,traction_Pa).
     #[arg(long)]
     law: Option<String>,
 }
