@@ -14,6 +14,8 @@
 pub mod cli;
 pub mod config;
 pub mod exit;
+pub mod infer_csv;
+pub mod infer_input;
 pub mod input;
 pub mod interrupt;
 pub mod jobs;

@@ -38,6 +38,11 @@ const KEYS: &[&str] = &[
     "a_max",
     "h_max",
     "law",
+    // tabor infer
+    "force",
+    "unknown",
+    "batch",
+    "svg",
 ];
 
 impl Naming {

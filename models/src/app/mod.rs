@@ -14,6 +14,9 @@
 //! * [`bradley`] → [`BradleyReport`], the rigid and pressurized Bradley
 //!   values and their curves.
 //!
+//! * [`infer`] over an [`InferSpec`] → [`InferReport`], γ (or Et, T_pre)
+//!   from a measured pull-off force; [`infer_batch`] over many.
+//!
 //! The long jobs ([`sweep`], [`curve`]) take a progress callback and a
 //! [`Cancel`] token, and return what they computed when cancelled.
 
@@ -22,6 +25,7 @@ mod cancel;
 mod curve;
 mod derived;
 mod error;
+pub mod infer;
 mod input;
 mod macro_job;
 mod pulloff;
@@ -33,6 +37,10 @@ pub use bradley::{bradley, BradleyPoint, BradleyReport, BradleyValue};
 pub use cancel::Cancel;
 pub use curve::{check_h_max, curve, Curve, CurvePoint, Ended, H_MAX_ABOVE};
 pub use error::AppError;
+pub use infer::{
+    infer, infer_batch, BatchOutcome, BatchRow, BatchSpec, GroupSummary, InferReport, InferSpec,
+    Measurement, Unknown, INFER_TOLERANCE,
+};
 pub use input::{graphene_example, Input, DEFAULT_NU, TOLERANCE_RANGE};
 pub use macro_job::{macro_branch, macro_problem, MacroJob, MacroReport, MacroSi, MACRO_INTERVALS};
 pub use pulloff::{pull_off, PullOffReport};

@@ -27,4 +27,4 @@ pub use problem::{
 pub use pulloff::{PullOff, PullOffKind};
 pub use retraction::Retraction;
 pub use start::solve_from_flat;
-pub use sweep::{sweep, sweep_with, SweepPoint};
+pub use sweep::{sweep, sweep_with, SweepPoint, WarmStart};

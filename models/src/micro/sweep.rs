@@ -44,8 +44,8 @@ pub fn sweep<L: TractionLaw>(
 }
 
 /// Pull-off forces of `structure` for `inputs` in order, each warm-started
-/// from the one before; `on_point` is called as each finishes (for
-/// streaming output) and may return `false` to stop early.
+/// from the one before ([`WarmStart`]); `on_point` is called as each
+/// finishes (for streaming output) and may return `false` to stop early.
 ///
 /// # Errors
 /// [`ModelError`] if a point fails both ways; the points before it were
@@ -59,14 +59,78 @@ pub fn sweep_with<L: TractionLaw, S: Structure>(
     mut on_point: impl FnMut(&SweepPoint) -> bool,
 ) -> Result<Vec<SweepPoint>, ModelError> {
     let mut points: Vec<SweepPoint> = Vec::with_capacity(inputs.len());
-    let mut pieces = Pieces::default();
-    let build = |input: &Dimensionless| {
-        MicroProblem::rescaled_with(law.clone(), structure.clone(), input, spacing, scheme)
-    };
+    let mut warm = WarmStart::new(law.clone(), structure.clone(), spacing, scheme);
     for input in inputs {
-        let problem = build(input)?;
-        let warm = points
-            .last()
+        let point = warm.next(input)?.clone();
+        let go_on = on_point(&point);
+        points.push(point);
+        if !go_on {
+            break;
+        }
+    }
+    Ok(points)
+}
+
+/// Pull-offs of one structure and law at inputs given one after another,
+/// each warm-started from the last: the sweep's step, for callers whose
+/// next input depends on the last result (a root search).
+#[derive(Clone, Debug)]
+pub struct WarmStart<L: TractionLaw, S: Structure> {
+    law: L,
+    structure: S,
+    spacing: f64,
+    scheme: Scheme,
+    /// Relative tolerance on F_c of every point (default [`super::DEFAULT_TOLERANCE`]).
+    pub tolerance: f64,
+    last: Option<SweepPoint>,
+    pieces: Pieces,
+}
+
+impl<L: TractionLaw, S: Structure> WarmStart<L, S> {
+    /// No point yet: the first is computed from a new retraction.
+    pub fn new(law: L, structure: S, spacing: f64, scheme: Scheme) -> Self {
+        Self {
+            law,
+            structure,
+            spacing,
+            scheme,
+            tolerance: super::DEFAULT_TOLERANCE,
+            last: None,
+            pieces: Pieces::default(),
+        }
+    }
+
+    /// The last point computed.
+    pub fn last(&self) -> Option<&SweepPoint> {
+        self.last.as_ref()
+    }
+
+    fn build(&self, input: &Dimensionless) -> Result<MicroProblem<L, S>, ModelError> {
+        let mut problem = MicroProblem::rescaled_with(
+            self.law.clone(),
+            self.structure.clone(),
+            input,
+            self.spacing,
+            self.scheme,
+        )?;
+        problem.tolerance = self.tolerance;
+        Ok(problem)
+    }
+
+    /// The pull-off at `input`: the last point's fold re-located there (in
+    /// pieces), completed like a cold pull-off; a new retraction where that
+    /// fails, the geometry changed, or the result jumped further than the
+    /// step explains and a retraction disagrees.
+    ///
+    /// # Errors
+    /// [`ModelError`] if the point fails both ways.
+    pub fn next(&mut self, input: &Dimensionless) -> Result<&SweepPoint, ModelError> {
+        let problem = self.build(input)?;
+        let build = |input: &Dimensionless| self.build(input);
+        let mut pieces = self.pieces;
+        let warm = self
+            .last
+            .as_ref()
             // A fold of the other geometry cannot start this one's Newton.
             .filter(|last| last.pull_off.geometry == problem.geometry())
             .and_then(|last| {
@@ -84,26 +148,21 @@ pub fn sweep_with<L: TractionLaw, S: Structure>(
                 problem.complete(fold, kind, 0).ok()
             });
         let (pull_off, warm) = match warm {
-            Some(p) if !jumped(points.last(), &p, input) => (p, true),
+            Some(p) if !jumped(self.last.as_ref(), &p, input) => (p, true),
             Some(p) => confirm_cold(&problem, p),
             None => {
                 pieces = Pieces::default();
                 (problem.pull_off(&mut ())?, false)
             }
         };
-        let point = SweepPoint {
+        self.pieces = pieces;
+        Ok(self.last.insert(SweepPoint {
             input: *input,
             lambda: input.lambda(),
             pull_off,
             warm,
-        };
-        let go_on = on_point(&point);
-        points.push(point);
-        if !go_on {
-            break;
-        }
+        }))
     }
-    Ok(points)
 }
 
 /// Largest factor by which a sub-parameter may change in one warm piece,

@@ -8,8 +8,10 @@ use std::path::PathBuf;
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
-use tabor_models::app::Swept;
+use tabor_models::app::infer::Field;
+use tabor_models::app::{Swept, Unknown};
 
+use crate::infer_input::RawInfer;
 use crate::input::{RawInput, RawMacro};
 use crate::reproduce::job::Figure;
 
@@ -24,6 +26,11 @@ pub struct Cli {
     /// The command (none: the built-in example).
     #[command(subcommand)]
     pub command: Option<Command>,
+}
+
+/// The unknown of `tabor infer`, read by [`Unknown`]'s own spelling.
+fn unknown() -> impl TypedValueParser<Value = Unknown> {
+    PossibleValuesParser::new(Unknown::ALL.map(Unknown::flag)).try_map(|s| s.parse::<Unknown>())
 }
 
 /// The swept parameter, read by [`Swept`]'s own spelling.
@@ -136,6 +143,31 @@ pub enum Command {
     },
     /// Print a commented configuration template.
     ExampleConfig,
+    /// Infer γ (or Et, T_pre) from a measured pull-off force (N), or from a CSV of them.
+    #[command(allow_negative_numbers = true)]
+    Infer {
+        /// The force and the known inputs.
+        #[command(flatten)]
+        params: InferParams,
+        /// What to infer: gamma (default), et or t-pre.
+        #[arg(long, value_parser = unknown())]
+        unknown: Option<Unknown>,
+        /// A CSV of measurements (one force per row; see the README), instead of --force.
+        #[arg(long)]
+        batch: Option<PathBuf>,
+        /// The batch's CSV output, one row per measurement.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// The batch's SVG of the inferred value against lambda.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// Relative tolerance on every F_c (default 1e-6, as pulloff).
+        #[arg(long, allow_hyphen_values = true)]
+        tol: Option<f64>,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
     /// Reproduce a figure of the paper against the authors' data (CSV, SVG, report.md).
     Reproduce {
         /// The figure.
@@ -266,6 +298,70 @@ impl MacroParams {
             t_pre: si.t_pre,
             p: si.p,
             nu: si.nu,
+        }
+    }
+}
+
+/// The measured force and the known inputs of `tabor infer`: numbers in SI
+/// units or with a unit, each optionally with an uncertainty
+/// (`--et "340 ± 20"`, `"340+-20 N/m"`, `"340 ± 5%"`).
+#[derive(Args, Clone)]
+pub struct InferParams {
+    /// Measured pull-off force, tensile magnitude (N, or with a unit: "279.6 nN").
+    #[arg(long, allow_hyphen_values = true)]
+    force: Option<String>,
+    /// In-plane stiffness Et (N/m).
+    #[arg(long, allow_hyphen_values = true)]
+    et: Option<String>,
+    /// Adhesion energy γ (J/m²), when Et or T_pre is the unknown.
+    #[arg(long, allow_hyphen_values = true)]
+    gamma: Option<String>,
+    /// Sphere radius R_s (m).
+    #[arg(long, allow_hyphen_values = true)]
+    rs: Option<String>,
+    /// Membrane (hole) radius R_f (m).
+    #[arg(long, allow_hyphen_values = true)]
+    rf: Option<String>,
+    /// LJ equilibrium spacing z0 (m).
+    #[arg(long, allow_hyphen_values = true)]
+    z0: Option<String>,
+    /// Pretension T_pre (N/m; omitted: none).
+    #[arg(long, allow_hyphen_values = true)]
+    t_pre: Option<String>,
+    /// Pressure p (Pa; omitted: none).
+    #[arg(long, allow_hyphen_values = true)]
+    p: Option<String>,
+    /// Poisson ratio (default 0.165).
+    #[arg(long, allow_hyphen_values = true)]
+    nu: Option<String>,
+    /// Traction law: lj-3-9 (default), lj:N,M or morse:RANGE.
+    #[arg(long)]
+    law: Option<String>,
+}
+
+impl InferParams {
+    /// The inputs as given.
+    pub fn raw(&self, unknown: Option<Unknown>, tol: Option<f64>) -> RawInfer {
+        let values = [
+            (Field::Et, &self.et),
+            (Field::Gamma, &self.gamma),
+            (Field::Rs, &self.rs),
+            (Field::Rf, &self.rf),
+            (Field::Z0, &self.z0),
+            (Field::TPre, &self.t_pre),
+            (Field::P, &self.p),
+            (Field::Nu, &self.nu),
+        ]
+        .into_iter()
+        .filter_map(|(f, v)| v.clone().map(|v| (f, v)))
+        .collect();
+        RawInfer {
+            force: self.force.clone(),
+            values,
+            unknown,
+            law: self.law.clone(),
+            tol,
+            unit_optional: true,
         }
     }
 }

@@ -5,11 +5,11 @@ mod args;
 
 use std::process::ExitCode;
 
-pub use args::{Cli, Command, MacroParams, Params};
+pub use args::{Cli, Command, InferParams, MacroParams, Params};
 use clap::Parser;
 
 use crate::exit::{self, JobError};
-use crate::jobs::{bradley, curve, example, macro_job, pulloff, sweep};
+use crate::jobs::{bradley, curve, example, infer, infer_batch, macro_job, pulloff, sweep};
 use crate::naming::Naming;
 use crate::{config, interrupt, output, reproduce};
 
@@ -74,6 +74,28 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
             macro_job::run(&job, a_max, json, out.as_deref()).map_err(named)
         }
         Command::Run { file, json } => config::run_file(&file, json),
+        Command::Infer {
+            params,
+            unknown,
+            batch,
+            out,
+            svg,
+            tol,
+            json,
+        } => {
+            let raw = params.raw(unknown, tol);
+            match batch {
+                Some(batch) => {
+                    let files = infer_batch::Files {
+                        batch: &batch,
+                        out: out.as_deref(),
+                        svg: svg.as_deref(),
+                    };
+                    infer_batch::run(&raw, &files, json)
+                }
+                None => infer::run(&raw, (out, svg), json, Naming::Cli),
+            }
+        }
         Command::ExampleConfig => {
             print!("{}", config::EXAMPLE);
             Ok(())

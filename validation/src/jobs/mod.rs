@@ -4,6 +4,8 @@
 pub mod bradley;
 pub mod curve;
 pub mod example;
+pub mod infer;
+pub mod infer_batch;
 pub mod macro_job;
 pub mod pulloff;
 pub mod sweep;
