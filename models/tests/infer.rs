@@ -119,3 +119,33 @@ fn round_trip_jkr_type() {
         &[Regime::JkrType],
     );
 }
+
+/// At the switch from the disc to the split geometry (λ = `SPLIT_LAMBDA`
+/// without pressure) F_c steps by its error bar at most: measured
+/// 4.9e-7 (split above, 2.8e-7 relative) against the split's estimate
+/// 1.0e-6 and the disc's 1.2e-8 at 𝓡_f = 100. A force inside the step is
+/// inverted to the switch, with the step in its error bar.
+#[test]
+fn f_c_is_continuous_across_the_geometry_switch_within_its_error_bar() {
+    let pull = |lambda_e: f64| {
+        let d = tabor_models::tabor::Dimensionless {
+            lambda_e,
+            lambda_t: INF,
+            lambda_p: INF,
+            rf_bar: 100.0,
+            nu: 0.165,
+        };
+        app::pull_off(&Input::from_dimensionless(d).unwrap())
+            .unwrap()
+            .0
+    };
+    let (below, at) = (pull(SPLIT_LAMBDA * (1.0 - 1e-8)), pull(SPLIT_LAMBDA));
+    assert_ne!(below.geometry, at.geometry);
+    let step = (at.f_c - below.f_c).abs();
+    assert!(
+        step <= below.f_c_error + at.f_c_error,
+        "step {step:e} above the error bars {:e} + {:e}",
+        below.f_c_error,
+        at.f_c_error
+    );
+}

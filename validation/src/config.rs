@@ -29,6 +29,11 @@ nu = 0.165            # Poisson ratio (optional, graphene)
 law = "lj-3-9"        # traction law (optional): lj-3-9, lj:N,M or morse:RANGE
 # tol = 1e-6          # relative tolerance on F_c (optional; not with [sweep])
 
+# force = "279.6 nN"  # a measured pull-off force: infer gamma instead (drop the
+#                     # gamma line); values may carry an uncertainty,
+#                     # et = "340 ± 20 N/m", z0 = "1 ± 5% nm"
+# unknown = "gamma"   # or "et", "t-pre" (that key then omitted, gamma given)
+
 # lambda_e = 10.0     # dimensionless input instead of the block above
 # rf_bar = 100.0
 # lambda_t = 100.0
@@ -61,6 +66,10 @@ pub struct Config {
     rf_bar: Option<f64>,
     law: Option<String>,
     tol: Option<f64>,
+    /// A measured pull-off force (`"279.6 nN"`): the file is an inversion.
+    force: Option<Quantity>,
+    /// What the inversion infers (`gamma`, `et`, `t-pre`).
+    unknown: Option<String>,
     /// Optional sweep.
     pub sweep: Option<SweepConfig>,
 }
@@ -163,9 +172,16 @@ pub fn uncertain(
     } else {
         "<number> [± <number>[%]] <unit>"
     };
-    let spaced = text.replace("+-", " ± ").replace('±', " ± ").replace('%', " % ");
+    let spaced = text
+        .replace("+-", " ± ")
+        .replace('±', " ± ")
+        .replace('%', " % ");
     let tokens: Vec<&str> = spaced.split_whitespace().collect();
-    let bad = || JobError::Input(format!("{name} = \"{text}\" must be \"{shape}\" (units: {allowed})"));
+    let bad = || {
+        JobError::Input(format!(
+            "{name} = \"{text}\" must be \"{shape}\" (units: {allowed})"
+        ))
+    };
     let number = |t: &str| {
         t.parse::<f64>()
             .map_err(|_| JobError::Input(format!("{name} = \"{text}\": `{t}` is not a number")))
@@ -183,11 +199,15 @@ pub fn uncertain(
     }
     let factor = match rest {
         [] if unit_optional => 1.0,
-        [unit] => units.iter().find(|u| u.0 == *unit).map(|u| u.1).ok_or_else(|| {
-            JobError::Input(format!(
-                "{name} = \"{text}\": unknown unit `{unit}` (allowed: {allowed})"
-            ))
-        })?,
+        [unit] => units
+            .iter()
+            .find(|u| u.0 == *unit)
+            .map(|u| u.1)
+            .ok_or_else(|| {
+                JobError::Input(format!(
+                    "{name} = \"{text}\": unknown unit `{unit}` (allowed: {allowed})"
+                ))
+            })?,
         _ => return Err(bad()),
     };
     if !(sigma.0 >= 0.0 && sigma.0.is_finite()) {
@@ -197,7 +217,7 @@ pub fn uncertain(
         )));
     }
     let sigma = if sigma.1 {
-        value.abs() * sigma.0 / 100.0
+        (value * factor).abs() * sigma.0 / 100.0
     } else {
         sigma.0 * factor
     };
@@ -302,6 +322,56 @@ impl Config {
         })
     }
 
+    /// The inversion of a file with `force`: every quantity with its unit
+    /// and optionally an uncertainty (`et = "340 ± 20 N/m"`).
+    ///
+    /// # Errors
+    /// [`JobError::Input`] for an unknown `unknown` or a dimensionless key.
+    fn infer(&self) -> Result<crate::infer_input::RawInfer, JobError> {
+        use tabor_models::app::infer::Field;
+        let dimensionless = [
+            ("lambda_e", self.lambda_e),
+            ("lambda_t", self.lambda_t),
+            ("lambda_p", self.lambda_p),
+            ("rf_bar", self.rf_bar),
+        ];
+        if let Some((key, _)) = dimensionless.iter().find(|(_, v)| v.is_some()) {
+            return Err(JobError::Input(format!(
+                "force and {key} cannot be combined: an inversion takes SI quantities with units"
+            )));
+        }
+        let unknown = self
+            .unknown
+            .as_deref()
+            .map(str::parse)
+            .transpose()
+            .map_err(|e| JobError::Input(format!("unknown = {e}")))?;
+        let texts = [
+            (Field::Et, &self.et),
+            (Field::Gamma, &self.gamma),
+            (Field::Rs, &self.rs),
+            (Field::Rf, &self.rf),
+            (Field::Z0, &self.z0),
+            (Field::TPre, &self.t_pre),
+            (Field::P, &self.p),
+        ];
+        let mut values: Vec<(Field, String)> = texts
+            .into_iter()
+            .filter_map(|(f, q)| q.as_ref().map(|q| (f, q.0.clone())))
+            .collect();
+        if let Some(nu) = self.nu {
+            values.push((Field::Nu, nu.to_string()));
+        }
+        Ok(crate::infer_input::RawInfer {
+            force: self.force.as_ref().map(|q| q.0.clone()),
+            values,
+            unknown,
+            law: self.law.clone(),
+            tol: self.tol,
+            unit_optional: false,
+        })
+    }
+
     /// The pull-off input of a file without `[sweep]`.
     ///
     /// # Errors
@@ -343,6 +413,20 @@ pub fn run_file(path: &Path, json: bool) -> Result<(), JobError> {
         JobError::Parameter(p) => JobError::Input(format!("{}: {p}", path.display())),
         other => other,
     };
+    if config.force.is_some() {
+        if config.sweep.is_some() {
+            return Err(in_file(JobError::Input(
+                "force and [sweep] cannot be combined: a file is an inversion or a sweep".into(),
+            )));
+        }
+        let raw = config.infer().map_err(in_file)?;
+        return crate::jobs::infer::run(&raw, (None, None), json, Naming::Toml).map_err(in_file);
+    }
+    if config.unknown.is_some() {
+        return Err(in_file(JobError::Input(
+            "unknown needs force (the measured pull-off force to invert)".into(),
+        )));
+    }
     let Some(s) = &config.sweep else {
         let input = config.input().map_err(in_file)?;
         return match json {

@@ -60,13 +60,17 @@ fn unit_after<'a>(header: &'a str, alias: &str) -> Option<&'a str> {
 /// The factor of `unit` (`_per_` as `/`) in `table`.
 fn factor(file: &Path, header: &str, unit: &str, table: &[(&str, f64)]) -> Result<f64, JobError> {
     let unit = unit.replace("_per_", "/");
-    table.iter().find(|u| u.0 == unit).map(|u| u.1).ok_or_else(|| {
-        let allowed = table.iter().map(|u| u.0).collect::<Vec<_>>().join(", ");
-        JobError::Input(format!(
-            "{}: column `{header}`: unknown unit `{unit}` (allowed: {allowed})",
-            file.display()
-        ))
-    })
+    table
+        .iter()
+        .find(|u| u.0 == unit)
+        .map(|u| u.1)
+        .ok_or_else(|| {
+            let allowed = table.iter().map(|u| u.0).collect::<Vec<_>>().join(", ");
+            JobError::Input(format!(
+                "{}: column `{header}`: unknown unit `{unit}` (allowed: {allowed})",
+                file.display()
+            ))
+        })
 }
 
 /// What `header` holds.
@@ -87,7 +91,10 @@ fn column(file: &Path, header: &str) -> Result<Column, JobError> {
     for (field, aliases) in ALIASES {
         for alias in *aliases {
             if let Some(unit) = unit_after(header, alias) {
-                return Ok(Column::Input(*field, factor(file, header, unit, units(*field))?));
+                return Ok(Column::Input(
+                    *field,
+                    factor(file, header, unit, units(*field))?,
+                ));
             }
         }
     }
@@ -112,21 +119,32 @@ pub fn read(
     let bad = |m: String| JobError::Input(format!("{name}: {m}"));
     let text = std::fs::read_to_string(file).map_err(|e| bad(e.to_string()))?;
     if text.trim().is_empty() {
-        return Err(bad("the file is empty (expected a header and one row per measurement)".into()));
+        return Err(bad(
+            "the file is empty (expected a header and one row per measurement)".into(),
+        ));
     }
-    let mut reader = csv::ReaderBuilder::new().trim(csv::Trim::All).from_reader(text.as_bytes());
+    let mut reader = csv::ReaderBuilder::new()
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
     let headers = reader.headers().map_err(|e| bad(e.to_string()))?.clone();
     let columns = headers
         .iter()
         .map(|h| column(file, h))
         .collect::<Result<Vec<_>, _>>()?;
-    if !columns.iter().any(|c| matches!(c, Column::Force(_) | Column::Fout(_))) {
+    if !columns
+        .iter()
+        .any(|c| matches!(c, Column::Force(_) | Column::Fout(_)))
+    {
         return Err(bad(format!(
             "no force column (force_N, force_nN, … or Fout_nN as the Yu et al. file); columns: {}",
             headers.iter().collect::<Vec<_>>().join(", ")
         )));
     }
-    let has = |f: Field| columns.iter().any(|c| matches!(c, Column::Input(g, _) if *g == f));
+    let has = |f: Field| {
+        columns
+            .iter()
+            .any(|c| matches!(c, Column::Input(g, _) if *g == f))
+    };
     let required = [Field::Et, Field::Gamma, Field::Rs, Field::Rf, Field::Z0];
     for f in required.into_iter().filter(|f| *f != unknown.field()) {
         if !has(f) && !given.contains(&f) {
@@ -147,13 +165,17 @@ pub fn read(
         for ((text, header), col) in record.iter().zip(headers.iter()).zip(&columns) {
             let number = || {
                 text.parse::<f64>().map_err(|_| {
-                    bad(format!("line {line}, column `{header}`: `{text}` is not a number"))
+                    bad(format!(
+                        "line {line}, column `{header}`: `{text}` is not a number"
+                    ))
                 })
             };
             match *col {
                 Column::Force(f) => force = Some((number()? * f, header)),
                 Column::Fout(f) => force = Some((-number()? * f, header)),
-                Column::Input(field, f) if field == unknown.field() => assumed = Some(number()? * f),
+                Column::Input(field, f) if field == unknown.field() => {
+                    assumed = Some(number()? * f)
+                }
                 Column::Input(field, f) => known = field.with(&known, number()? * f),
                 Column::Group => group = Some(text.to_string()),
                 Column::Used => used = number()? != 0.0,
@@ -184,7 +206,9 @@ pub fn read(
         });
     }
     if out.is_empty() {
-        return Err(bad("no measurements (only a header, or every row has used = 0)".into()));
+        return Err(bad(
+            "no measurements (only a header, or every row has used = 0)".into(),
+        ));
     }
     Ok(out)
 }

@@ -69,7 +69,12 @@ impl RawInfer {
             None => LawSpec::default(),
         };
         let force = match &self.force {
-            Some(text) => Some(config::uncertain(&n("force"), text, FORCE, self.unit_optional)?),
+            Some(text) => Some(config::uncertain(
+                &n("force"),
+                text,
+                FORCE,
+                self.unit_optional,
+            )?),
             None if force_required => {
                 return Err(JobError::Input(format!("{} is required", n("force"))))
             }
@@ -106,14 +111,14 @@ impl RawInfer {
                     sigma = field.with(&sigma, q.sigma);
                 }
                 None if optional || !force_required => {}
-                None => {
+                None if field == Field::Et => {
                     return Err(JobError::Input(format!(
-                        "{} is required (or infer it with {} {})",
-                        n(field.name()),
-                        n("unknown"),
-                        field.name().replace('_', "-")
+                        "{} is required (or infer it: {} et)",
+                        n("et"),
+                        n("unknown")
                     )))
                 }
+                None => return Err(JobError::Input(format!("{} is required", n(field.name())))),
             }
         }
         let force = force.unwrap_or(Uncertain {

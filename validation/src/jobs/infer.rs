@@ -46,7 +46,10 @@ fn table(r: &InferReport) {
         "  {name:<27}{:>14.9} {unit} +- {:.1e} (numerical), sigma {:.3e} (inputs)",
         r.value, r.value_error, r.value_sigma
     );
-    println!("  d{name}/dz0                 {:>14.6e} {unit} per m", r.dvalue_dz0);
+    println!(
+        "  d{name}/dz0                 {:>14.6e} {unit} per m",
+        r.dvalue_dz0
+    );
     println!("  gamma DMT  F/(2 pi R_s)    {:>14.9} J/m2", r.gamma_dmt);
     println!("  gamma JKR  F/(pi R_s)      {:>14.9} J/m2", r.gamma_jkr);
     println!("  Tabor parameter lambda     {:>14.6}", r.lambda);
@@ -61,5 +64,8 @@ fn table(r: &InferReport) {
             s.input, s.contribution, s.input, s.derivative, s.sigma
         );
     }
-    println!("  pull-offs                  {:>14} ({:.2} s)", r.pull_offs, r.seconds);
+    println!(
+        "  pull-offs                  {:>14} ({:.2} s)",
+        r.pull_offs, r.seconds
+    );
 }

@@ -41,7 +41,9 @@ pub fn run(raw: &RawInfer, files: &Files, json: bool) -> Result<(), JobError> {
         ));
     }
     let Some(out) = files.out else {
-        return Err(JobError::Input("--out FILE.csv is required with --batch".into()));
+        return Err(JobError::Input(
+            "--out FILE.csv is required with --batch".into(),
+        ));
     };
     let spec = raw.resolve(Naming::Cli, false)?;
     let given: Vec<Field> = raw.values.iter().map(|(f, _)| *f).collect();
@@ -53,8 +55,19 @@ pub fn run(raw: &RawInfer, files: &Files, json: bool) -> Result<(), JobError> {
     let name = spec.unknown.field().name();
     let mut file = CsvOut::create(out, Some("--out"))?;
     let header = [
-        "index", "group", "force_N", name, &format!("{name}_error"), "gamma_dmt", "gamma_jkr",
-        "lambda", "F_c", "F_c_error", "regime", &format!("{name}_assumed"), "error",
+        "index",
+        "group",
+        "force_N",
+        name,
+        &format!("{name}_error"),
+        "gamma_dmt",
+        "gamma_jkr",
+        "lambda",
+        "F_c",
+        "F_c_error",
+        "regime",
+        &format!("{name}_assumed"),
+        "error",
     ];
     file.row(&header)?;
     let total = measurements.len();
@@ -175,14 +188,20 @@ fn draw(path: &Path, outcome: &BatchOutcome, name: &str) -> Result<(), String> {
             .collect();
         let points: Vec<(f64, f64)> = rows.iter().map(|r| (r.lambda, r.value)).collect();
         series.push(Series {
-            label: format!("group {}: {name} = {:.4} ± {:.4}", g.group, g.mean, g.spread),
+            label: format!(
+                "group {}: {name} = {:.4} ± {:.4}",
+                g.group, g.mean, g.spread
+            ),
             segments: vec![points],
             style: Style::Markers,
             color: k,
         });
         if let Some(a) = g.assumed {
             let lo = rows.iter().map(|r| r.lambda).fold(f64::INFINITY, f64::min);
-            let hi = rows.iter().map(|r| r.lambda).fold(f64::NEG_INFINITY, f64::max);
+            let hi = rows
+                .iter()
+                .map(|r| r.lambda)
+                .fold(f64::NEG_INFINITY, f64::max);
             series.push(Series {
                 label: format!("group {}: assumed {a:.4}", g.group),
                 segments: vec![vec![(lo, a), (hi, a)]],

@@ -22,7 +22,9 @@ mod sensitivity;
 mod solve;
 mod unknown;
 
-pub use batch::{infer_batch, summarise, BatchOutcome, BatchRow, BatchSpec, GroupSummary, Measurement};
+pub use batch::{
+    infer_batch, summarise, BatchOutcome, BatchRow, BatchSpec, GroupSummary, Measurement,
+};
 pub use forward::{Evaluation, Forward};
 pub use report::InferReport;
 pub use root::{brent, Bracket, Root};
@@ -135,5 +137,11 @@ pub fn infer(spec: &InferSpec) -> Result<InferReport, AppError> {
         sigma: spec.force_sigma,
         contribution: force_derivative.abs() * spec.force_sigma,
     });
-    Ok(InferReport::new(spec, &solved, sens, forward.evaluations, started))
+    Ok(InferReport::new(
+        spec,
+        &solved,
+        sens,
+        forward.evaluations,
+        started,
+    ))
 }

@@ -44,7 +44,11 @@ pub fn brent<E>(
         x: b,
         f: fb,
         half_width: 0.5 * (c - b).abs(),
-        slope: if c == b { f64::NAN } else { (fc - fb) / (c - b) },
+        slope: if c == b {
+            f64::NAN
+        } else {
+            (fc - fb) / (c - b)
+        },
     };
     for _ in 0..max_evaluations {
         if fb == 0.0 {
@@ -105,7 +109,12 @@ mod tests {
         let cases: [(fn(f64) -> f64, f64, f64, f64); 3] = [
             (|x| x * x - 2.0, 0.0, 2.0, std::f64::consts::SQRT_2),
             (|x| x.exp() - 10.0, -5.0, 5.0, 10f64.ln()),
-            (|x| if x < 0.3 { x - 0.3 } else { 5.0 * (x - 0.3) }, 0.0, 1.0, 0.3),
+            (
+                |x| if x < 0.3 { x - 0.3 } else { 5.0 * (x - 0.3) },
+                0.0,
+                1.0,
+                0.3,
+            ),
         ];
         for (f, a, b, expected) in cases {
             let r = brent::<()>(|x| Ok(f(x)), ((a, f(a)), (b, f(b))), 1e-13, 100, |_| ()).unwrap();

@@ -24,6 +24,8 @@ const MAX_SEARCH: usize = 40;
 const MAX_BRENT: usize = 60;
 /// Largest step of the search in `x` (a factor 8 in γ or Et).
 const MAX_STEP: f64 = 2.079_441_541_679_836;
+/// Halvings of a step back from a model limit.
+const MAX_RETREATS: usize = 6;
 /// Overshoot of the secant step, so that the next point lies past the root.
 const OVERSHOOT: f64 = 1.2;
 
@@ -46,7 +48,7 @@ pub struct Solved {
     pub value_error: f64,
     /// The pull-off at the root.
     pub at: Evaluation,
-    /// `d ln F/dx` (the secant across the last bracket).
+    /// `d ln F/dx` (the secant across the search's bracket).
     pub slope: f64,
     /// Where the search variable is, for a warm guess of the next measurement.
     pub guess: Guess,
@@ -117,9 +119,57 @@ pub fn solve(
         seen.push((x, e));
         Ok((e.force / target.force).ln())
     };
+    // F_c ≤ 2 (the rigid membrane's largest force bounds it, a checked
+    // property of every pull-off): no γ in range reaches more than 2πγR_s.
+    let gamma_hi = match target.unknown {
+        Unknown::Gamma => hi,
+        _ => target.known.gamma,
+    };
+    let ceiling = 2.0 * std::f64::consts::PI * gamma_hi * target.known.rs;
+    if target.force > ceiling {
+        return Err(AppError::Parameter(ParameterError::new(
+            "force",
+            target.force,
+            format!(
+                "the forces the model reaches for these inputs, (0, {}] N at most (2πγR_s at γ = {}, F_c ≤ 2)",
+                short(ceiling),
+                short(gamma_hi)
+            ),
+        )));
+    }
     let start = guess.unwrap_or_else(|| target.first_guess());
-    let (mut x, mut slope) = (start.x.clamp(x_lo, x_hi), start.slope);
-    let mut r = residual(forward, x, &mut seen)?;
+    let mut edges = (x_lo, x_hi);
+    let mut limit = None;
+    // A model limit (the contact at the clamp, the peak before the start)
+    // at `to` becomes the end of the range there, and the point retreats
+    // halfway back towards `from`.
+    let mut attempt = |forward: &mut Forward,
+                       seen: &mut Vec<(f64, Evaluation)>,
+                       from: f64,
+                       mut to: f64,
+                       edges: &mut (f64, f64)|
+     -> Result<(f64, f64), AppError> {
+        for _ in 0..MAX_RETREATS {
+            match residual(forward, to, seen) {
+                Err(AppError::Input(m)) => {
+                    if to > from {
+                        edges.1 = to;
+                    } else {
+                        edges.0 = to;
+                    }
+                    limit = Some(m);
+                    to = 0.5 * (from + to);
+                }
+                other => return other.map(|r| (to, r)),
+            }
+        }
+        Err(AppError::Input(limit.clone().unwrap_or_default()))
+    };
+    let x0 = start.x.clamp(x_lo, x_hi);
+    // The first point retreats towards the classical γ range's middle.
+    let centre = 0.5 * (x_lo + x_hi);
+    let (mut x, mut r) = attempt(forward, &mut seen, centre, x0, &mut edges)?;
+    let mut slope = start.slope;
     let mut last: Option<(f64, f64)> = None;
     let mut bracket = None;
     for _ in 0..MAX_SEARCH {
@@ -139,14 +189,23 @@ pub fn solve(
         }
         // F grows with every unknown: below the root, step up.
         let step = (-OVERSHOOT * r / slope.abs().max(1e-3)).clamp(-MAX_STEP, MAX_STEP);
-        let step = if step.abs() < 1e-9 { 1e-9f64.copysign(-r) } else { step };
-        let next = (x + step).clamp(x_lo, x_hi);
-        if next == x {
-            return Err(out_of_reach(forward, target, (x_lo, x_hi), &seen));
+        let step = if step.abs() < 1e-9 {
+            1e-9f64.copysign(-r)
+        } else {
+            step
+        };
+        let next = (x + step).clamp(edges.0, edges.1);
+        if (next - x).abs() <= 1e-12 * (1.0 + x.abs()) {
+            return Err(out_of_reach(target, (x, r), &seen, limit.as_deref()));
         }
         last = Some((x, r));
-        x = next;
-        r = residual(forward, x, &mut seen)?;
+        (x, r) = match attempt(forward, &mut seen, x, next, &mut edges) {
+            Ok(point) => point,
+            Err(AppError::Input(_)) => {
+                return Err(out_of_reach(target, (x, r), &seen, limit.as_deref()))
+            }
+            Err(e) => return Err(e),
+        };
     }
     let Some(bracket) = bracket else {
         return Err(AppError::Solver(format!(
@@ -177,8 +236,12 @@ pub fn solve(
         .find(|(x, _)| *x == root.x)
         .map(|(_, e)| *e)
         .ok_or_else(|| AppError::Solver("the root was never evaluated".into()))?;
-    let slope = if root.slope.is_finite() && root.slope > 0.0 {
-        root.slope
+    // The secant across the search's bracket: Brent's last bracket can be
+    // so narrow that the pull-offs' own noise sets its slope.
+    let ((xa, ra), (xb, rb)) = bracket;
+    let secant = (rb - ra) / (xb - xa);
+    let slope = if secant.is_finite() && secant > 0.0 {
+        secant
     } else {
         slope
     };
@@ -193,44 +256,42 @@ pub fn solve(
     })
 }
 
-/// The error for a force out of reach: the forces at both ends of the
-/// unknown's range (computed where not yet), or the furthest reached.
+/// The error for a force out of reach: the search ended at `x` (an end
+/// of the unknown's range, or a model limit) with residual `r`; the range
+/// gives the force there and the furthest reached the other way (the other
+/// end is not computed: it may lie where a pull-off costs seconds).
 fn out_of_reach(
-    forward: &mut Forward,
     target: &Target,
-    (x_lo, x_hi): (f64, f64),
+    (x, r): (f64, f64),
     seen: &[(f64, Evaluation)],
+    limit: Option<&str>,
 ) -> AppError {
-    let at = |x: f64, forward: &mut Forward| {
-        seen.iter()
-            .find(|(s, _)| *s == x)
-            .map(|(_, e)| Ok(e.force))
-            .unwrap_or_else(|| forward.eval(&target.si(x)).map(|e| e.force))
-    };
-    let reached = |pick: fn(f64, f64) -> f64| {
-        seen.iter()
-            .map(|(_, e)| e.force)
-            .fold(f64::NAN, pick)
-    };
-    let lo = at(x_lo, forward).map(readable).unwrap_or_else(|_| {
-        format!("at most {}", readable(reached(f64::min)))
-    });
-    let hi = at(x_hi, forward).map(readable).unwrap_or_else(|_| {
-        format!("at least {}", readable(reached(f64::max)))
-    });
     let t_scale = target.t_scale();
-    let (v_lo, v_hi) = (
-        target.unknown.from_x(x_lo, t_scale),
-        target.unknown.from_x(x_hi, t_scale),
-    );
+    let at = target.force * r.exp();
+    let forces = seen.iter().map(|(_, e)| e.force);
+    let name = target.unknown.field().name();
+    let value = short(target.unknown.from_x(x, t_scale));
+    let why = match limit {
+        Some(m) => format!("beyond it: {m}"),
+        None => "the end of the accepted λ range".into(),
+    };
+    let range = if r > 0.0 {
+        let top = forces.fold(f64::NEG_INFINITY, f64::max);
+        format!("[{}, at least {}] N", short(at), short(top))
+    } else {
+        let bottom = forces.fold(f64::INFINITY, f64::min);
+        format!("[at most {}, {}] N", short(bottom), short(at))
+    };
     AppError::Parameter(ParameterError::new(
         "force",
         target.force,
         format!(
-            "the forces the model reaches for these inputs, [{lo}, {hi}] N ({} from {} to {}, every λ within the accepted range)",
-            target.unknown.field().name(),
-            readable(v_lo),
-            readable(v_hi)
+            "the forces the model reaches for these inputs, {range} (the search ended at {name} = {value}, {why})"
         ),
     ))
+}
+
+/// A value in messages, to 5 digits.
+fn short(v: f64) -> String {
+    format!("{v:.4e}")
 }
