@@ -52,7 +52,8 @@ pub fn brent<E>(
     };
     for _ in 0..max_evaluations {
         if fb == 0.0 {
-            return Ok(root(b, fb, c, fc));
+            // An exact zero: no bracket is left to report.
+            return Ok(root(b, fb, b, fb));
         }
         if fb.signum() == fc.signum() {
             (c, fc) = (a, fa);
@@ -104,9 +105,12 @@ pub fn brent<E>(
 mod tests {
     use super::*;
 
+    /// A function, its bracket and its root.
+    type Case = (fn(f64) -> f64, f64, f64, f64);
+
     #[test]
     fn finds_roots_of_smooth_and_kinked_functions() {
-        let cases: [(fn(f64) -> f64, f64, f64, f64); 3] = [
+        let cases: [Case; 3] = [
             (|x| x * x - 2.0, 0.0, 2.0, std::f64::consts::SQRT_2),
             (|x| x.exp() - 10.0, -5.0, 5.0, 10f64.ln()),
             (
