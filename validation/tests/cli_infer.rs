@@ -205,6 +205,6 @@ fn a_batch_writes_rows_and_an_interrupted_one_keeps_them() {
     assert_eq!(status.code(), Some(130));
     let kept = std::fs::read_to_string(&out).unwrap();
     let lines = kept.lines().count();
-    assert!(lines >= 3 && lines < 401, "{lines} lines");
+    assert!((3..401).contains(&lines), "{lines} lines");
     assert!(kept.starts_with("index,group"));
 }
