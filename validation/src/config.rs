@@ -30,6 +30,11 @@ law = "lj-3-9"        # traction law (optional): lj-3-9, lj:N,M, morse:RANGE,
                       # rydberg:RANGE or table:FILE.csv
 # tol = 1e-6          # relative tolerance on F_c (optional; not with [sweep])
 
+# force = "279.6 nN"  # a measured pull-off force: infer gamma instead (drop the
+#                     # gamma line); values may carry an uncertainty,
+#                     # et = "340 ± 20 N/m", z0 = "1 ± 5% nm"
+# unknown = "gamma"   # or "et", "t-pre" (that key then omitted, gamma given)
+
 # lambda_e = 10.0     # dimensionless input instead of the block above
 # rf_bar = 100.0
 # lambda_t = 100.0
@@ -62,6 +67,10 @@ pub struct Config {
     rf_bar: Option<f64>,
     law: Option<String>,
     tol: Option<f64>,
+    /// A measured pull-off force (`"279.6 nN"`): the file is an inversion.
+    force: Option<Quantity>,
+    /// What the inversion infers (`gamma`, `et`, `t-pre`).
+    unknown: Option<String>,
     /// Optional sweep.
     pub sweep: Option<SweepConfig>,
 }
@@ -106,15 +115,16 @@ pub struct SweepConfig {
     pub jobs: Option<usize>,
 }
 
-/// Units accepted for each kind of quantity, with their factor to SI.
-const LENGTH: &[(&str, f64)] = &[
+/// Units accepted for each kind of quantity, with their factor to SI: lengths.
+pub const LENGTH: &[(&str, f64)] = &[
     ("m", 1.0),
     ("mm", 1e-3),
     ("um", 1e-6),
     ("µm", 1e-6),
     ("nm", 1e-9),
 ];
-const TENSION: &[(&str, f64)] = &[
+/// Tensions, stiffnesses and adhesion energies (N/m = J/m²).
+pub const TENSION: &[(&str, f64)] = &[
     ("N/m", 1.0),
     ("mN/m", 1e-3),
     ("J/m2", 1.0),
@@ -122,33 +132,115 @@ const TENSION: &[(&str, f64)] = &[
     ("mJ/m2", 1e-3),
     ("mJ/m^2", 1e-3),
 ];
-const PRESSURE: &[(&str, f64)] = &[("Pa", 1.0), ("kPa", 1e3), ("MPa", 1e6), ("GPa", 1e9)];
+/// Pressures.
+pub const PRESSURE: &[(&str, f64)] = &[("Pa", 1.0), ("kPa", 1e3), ("MPa", 1e6), ("GPa", 1e9)];
 
-/// Parse `"<number> <unit>"` for field `name`.
+/// Forces (the measured pull-off force of `tabor infer`).
+pub const FORCE: &[(&str, f64)] = &[
+    ("N", 1.0),
+    ("mN", 1e-3),
+    ("uN", 1e-6),
+    ("µN", 1e-6),
+    ("nN", 1e-9),
+    ("pN", 1e-12),
+];
+
+/// A value with its standard uncertainty (0: exact).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Uncertain {
+    /// The value, SI.
+    pub value: f64,
+    /// Its standard uncertainty, SI.
+    pub sigma: f64,
+}
+
+/// Parse `"<number> [± <number>[%]] [<unit>]"` for field `name`: the
+/// uncertainty as `±` or `+-` (`"340 ± 20 N/m"`, `"340+-20"`), absolute in
+/// the value's unit or relative with `%` (`"340 ± 5% N/m"`); the unit one
+/// of `units`, required unless `unit_optional` (a bare number is then SI).
+///
+/// # Errors
+/// [`JobError::Input`] naming the field, the text and the allowed units.
+pub fn uncertain(
+    name: &str,
+    text: &str,
+    units: &[(&str, f64)],
+    unit_optional: bool,
+) -> Result<Uncertain, JobError> {
+    let allowed = units.iter().map(|u| u.0).collect::<Vec<_>>().join(", ");
+    let shape = if unit_optional {
+        "<number> [± <number>[%]] [<unit>]"
+    } else {
+        "<number> [± <number>[%]] <unit>"
+    };
+    let spaced = text
+        .replace("+-", " ± ")
+        .replace('±', " ± ")
+        .replace('%', " % ");
+    let tokens: Vec<&str> = spaced.split_whitespace().collect();
+    let bad = || {
+        JobError::Input(format!(
+            "{name} = \"{text}\" must be \"{shape}\" (units: {allowed})"
+        ))
+    };
+    let number = |t: &str| {
+        t.parse::<f64>()
+            .map_err(|_| JobError::Input(format!("{name} = \"{text}\": `{t}` is not a number")))
+    };
+    let (&first, mut rest) = tokens.split_first().ok_or_else(bad)?;
+    let value = number(first)?;
+    let mut sigma = (0.0, false);
+    if let ["±", s, tail @ ..] = rest {
+        sigma.0 = number(s)?;
+        rest = tail;
+        if let ["%", tail @ ..] = rest {
+            sigma.1 = true;
+            rest = tail;
+        }
+    }
+    let factor = match rest {
+        [] if unit_optional => 1.0,
+        [unit] => units
+            .iter()
+            .find(|u| u.0 == *unit)
+            .map(|u| u.1)
+            .ok_or_else(|| {
+                JobError::Input(format!(
+                    "{name} = \"{text}\": unknown unit `{unit}` (allowed: {allowed})"
+                ))
+            })?,
+        _ => return Err(bad()),
+    };
+    if !(sigma.0 >= 0.0 && sigma.0.is_finite()) {
+        return Err(JobError::Input(format!(
+            "{name} = \"{text}\": the uncertainty {} is outside [0, inf)",
+            sigma.0
+        )));
+    }
+    let sigma = if sigma.1 {
+        (value * factor).abs() * sigma.0 / 100.0
+    } else {
+        sigma.0 * factor
+    };
+    Ok(Uncertain {
+        value: value * factor,
+        sigma,
+    })
+}
+
+/// Parse `"<number> <unit>"` for field `name` (no uncertainty: only
+/// `tabor infer` reads one, see [`uncertain`]).
 ///
 /// # Errors
 /// [`JobError::Input`] naming the field, the text and the allowed units.
 pub fn quantity(name: &str, text: &str, units: &[(&str, f64)]) -> Result<f64, JobError> {
-    let allowed = units.iter().map(|u| u.0).collect::<Vec<_>>().join(", ");
-    let mut parts = text.split_whitespace();
-    let (Some(number), Some(unit), None) = (parts.next(), parts.next(), parts.next()) else {
+    let q = uncertain(name, text, units, false)?;
+    if q.sigma != 0.0 {
         return Err(JobError::Input(format!(
-            "{name} = \"{text}\" must be \"<number> <unit>\" (units: {allowed})"
+            "{name} = \"{text}\": an uncertainty is only read by infer (a file with `force`)"
         )));
-    };
-    let value: f64 = number
-        .parse()
-        .map_err(|_| JobError::Input(format!("{name} = \"{text}\": `{number}` is not a number")))?;
-    let factor = units
-        .iter()
-        .find(|u| u.0 == unit)
-        .map(|u| u.1)
-        .ok_or_else(|| {
-            JobError::Input(format!(
-                "{name} = \"{text}\": unknown unit `{unit}` (allowed: {allowed})"
-            ))
-        })?;
-    Ok(value * factor)
+    }
+    Ok(q.value)
 }
 
 /// A TOML error as `FILE line L: KEY: message`, with serde's
@@ -231,6 +323,56 @@ impl Config {
         })
     }
 
+    /// The inversion of a file with `force`: every quantity with its unit
+    /// and optionally an uncertainty (`et = "340 ± 20 N/m"`).
+    ///
+    /// # Errors
+    /// [`JobError::Input`] for an unknown `unknown` or a dimensionless key.
+    fn infer(&self) -> Result<crate::infer_input::RawInfer, JobError> {
+        use tabor_models::app::infer::Field;
+        let dimensionless = [
+            ("lambda_e", self.lambda_e),
+            ("lambda_t", self.lambda_t),
+            ("lambda_p", self.lambda_p),
+            ("rf_bar", self.rf_bar),
+        ];
+        if let Some((key, _)) = dimensionless.iter().find(|(_, v)| v.is_some()) {
+            return Err(JobError::Input(format!(
+                "force and {key} cannot be combined: an inversion takes SI quantities with units"
+            )));
+        }
+        let unknown = self
+            .unknown
+            .as_deref()
+            .map(str::parse)
+            .transpose()
+            .map_err(|e| JobError::Input(format!("unknown = {e}")))?;
+        let texts = [
+            (Field::Et, &self.et),
+            (Field::Gamma, &self.gamma),
+            (Field::Rs, &self.rs),
+            (Field::Rf, &self.rf),
+            (Field::Z0, &self.z0),
+            (Field::TPre, &self.t_pre),
+            (Field::P, &self.p),
+        ];
+        let mut values: Vec<(Field, String)> = texts
+            .into_iter()
+            .filter_map(|(f, q)| q.as_ref().map(|q| (f, q.0.clone())))
+            .collect();
+        if let Some(nu) = self.nu {
+            values.push((Field::Nu, nu.to_string()));
+        }
+        Ok(crate::infer_input::RawInfer {
+            force: self.force.as_ref().map(|q| q.0.clone()),
+            values,
+            unknown,
+            law: self.law.clone(),
+            tol: self.tol,
+            unit_optional: false,
+        })
+    }
+
     /// The pull-off input of a file without `[sweep]`.
     ///
     /// # Errors
@@ -272,6 +414,20 @@ pub fn run_file(path: &Path, json: bool) -> Result<(), JobError> {
         JobError::Parameter(p) => JobError::Input(format!("{}: {p}", path.display())),
         other => other,
     };
+    if config.force.is_some() {
+        if config.sweep.is_some() {
+            return Err(in_file(JobError::Input(
+                "force and [sweep] cannot be combined: a file is an inversion or a sweep".into(),
+            )));
+        }
+        let raw = config.infer().map_err(in_file)?;
+        return crate::jobs::infer::run(&raw, (None, None), json, Naming::Toml).map_err(in_file);
+    }
+    if config.unknown.is_some() {
+        return Err(in_file(JobError::Input(
+            "unknown needs force (the measured pull-off force to invert)".into(),
+        )));
+    }
     let Some(s) = &config.sweep else {
         let input = config.input().map_err(in_file)?;
         return match json {
