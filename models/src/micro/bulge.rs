@@ -5,7 +5,7 @@
 
 use tabor_framework::prelude::*;
 
-use super::mesh::{micro_mesh, DEFAULT_SPACING};
+use super::mesh::{edge_layer, micro_mesh, DEFAULT_SPACING};
 use super::model::{Geometry, Micro};
 use super::parameters::{index, MicroParameters};
 use super::start::solve_from_flat;
@@ -70,7 +70,8 @@ pub(crate) fn solve_bulge<L: TractionLaw, S: Structure>(
     }
     let mut disc = model.clone();
     disc.geometry = Geometry::Disc;
-    let mesh = micro_mesh(disc.rf, lambda, DEFAULT_SPACING, 0.0)
+    let layer = edge_layer(&disc);
+    let mesh = micro_mesh(disc.rf, lambda, DEFAULT_SPACING, 0.0, layer)
         .map_err(tabor_framework::error::SetupError::from)?;
     let estimate = (pressure * disc.rf.powi(4) / disc.start.compatibility).cbrt();
     let mut problem = BvpProblem::new(disc, Scheme::Collocation, mesh)?;
@@ -92,8 +93,14 @@ pub(crate) fn solve_bulge<L: TractionLaw, S: Structure>(
     // Again on a mesh as fine at the apex as the pull-off's, so that the
     // shape the pressurized Bradley value integrates is resolved there.
     let curvature = apex_curvature(&problem.model().inner, &coarse);
-    problem.mesh = micro_mesh(problem.model().inner.rf, lambda, DEFAULT_SPACING, curvature)
-        .map_err(tabor_framework::error::SetupError::from)?;
+    problem.mesh = micro_mesh(
+        problem.model().inner.rf,
+        lambda,
+        DEFAULT_SPACING,
+        curvature,
+        layer,
+    )
+    .map_err(tabor_framework::error::SetupError::from)?;
     let solution = problem.solve(&Guess::Solution(&coarse), newton)?;
     let apex = solution.output("w_center").unwrap_or(f64::NAN);
     let at =

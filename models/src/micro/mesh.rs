@@ -14,6 +14,10 @@
 use tabor_framework::error::MeshError;
 use tabor_framework::mesh::Mesh;
 
+use super::model::Micro;
+use super::parameters::MicroParameters;
+use crate::structure::Structure;
+
 /// Default fine spacing (collocation; F_c converges like h⁴, see the tests).
 pub const DEFAULT_SPACING: f64 = 0.05;
 
@@ -21,8 +25,10 @@ pub const DEFAULT_SPACING: f64 = 0.05;
 const BRADLEY_LAMBDA: f64 = 0.1;
 
 /// The mesh for membrane radius `rf`, Tabor parameter `lambda`, fine
-/// spacing `h` and apex curvature `curvature` of a pressure bulge
-/// (relative to the sphere's; 0 without pressure).
+/// spacing `h`, apex curvature `curvature` of a pressure bulge
+/// (relative to the sphere's; 0 without pressure) and the width
+/// `edge_layer` of the structure's boundary layer at the clamp, if any
+/// (see [`graded_at_end`]).
 ///
 /// A bulge of curvature κ narrows the zone where the sphere acts by
 /// `1/√(1 + κ)` (the gap grows like `(1 + κ) R²/2`), so the fine zone and
@@ -30,7 +36,13 @@ const BRADLEY_LAMBDA: f64 = 0.1;
 ///
 /// # Errors
 /// [`MeshError`] for non-positive or non-finite input.
-pub fn micro_mesh(rf: f64, lambda: f64, h: f64, curvature: f64) -> Result<Mesh, MeshError> {
+pub fn micro_mesh(
+    rf: f64,
+    lambda: f64,
+    h: f64,
+    curvature: f64,
+    edge_layer: Option<f64>,
+) -> Result<Mesh, MeshError> {
     if !(rf > 0.0
         && h > 0.0
         && lambda > 0.0
@@ -65,5 +77,73 @@ pub fn micro_mesh(rf: f64, lambda: f64, h: f64, curvature: f64) -> Result<Mesh, 
         }
         nodes.push(x);
     }
-    Mesh::from_nodes(nodes)
+    match edge_layer {
+        Some(width) => Mesh::from_nodes(graded_at_end(&nodes, layer_spacing(width, h))),
+        None => Mesh::from_nodes(nodes),
+    }
+}
+
+/// Intervals per width of a clamp boundary layer at the default spacing
+/// (more as the spacing is refined, so that convergence studies refine it).
+const PER_LAYER: f64 = 4.0;
+
+/// Growth of the spacing per interval away from the clamp in a layer.
+const LAYER_GROWTH: f64 = 1.08;
+
+/// Spacing at the clamp for a boundary layer of width `width` at fine
+/// spacing `h`.
+pub(crate) fn layer_spacing(width: f64, h: f64) -> f64 {
+    width / PER_LAYER * h / DEFAULT_SPACING
+}
+
+/// Radial tension the clamp is expected to carry near pull-off, for sizing
+/// a structure's boundary layer there: the pretension plus that of a
+/// membrane carrying the whole load `L = a·2/2 + p𝓡_f²/2` (the rigid F_c
+/// of 2 bounds the adhesive force), `N ≈ 0.74 c^{1/3} (L/𝓡_f)^{2/3}` for ν =
+/// 0.165 (Schwerin's point-loaded membrane; measured 0.7370 (L/𝓡_f)^{2/3}
+/// at the clamp for λ_E = 0.01 … 100, 𝓡_f = 30 … 1000).
+pub(crate) fn clamp_tension(start: &MicroParameters, rf: f64) -> f64 {
+    let load = start.adhesion + 0.5 * start.pressure * rf * rf;
+    start.pretension + 0.74 * start.compatibility.cbrt() * (load / rf).powf(2.0 / 3.0)
+}
+
+/// Width of `model`'s boundary layer at the clamp under the tension
+/// [`clamp_tension`] expects there, if the structure has one.
+pub(crate) fn edge_layer<L, S: Structure>(model: &Micro<L, S>) -> Option<f64> {
+    let tension = clamp_tension(&model.start, model.rf);
+    model.structure.edge_layer(&model.own, tension)
+}
+
+/// `nodes` (increasing) with the intervals next to the last one replaced by
+/// a grading from `spacing` at the end, growing by 8 % per interval until
+/// it reaches the spacing of the mesh it meets (unchanged where the last
+/// interval is already finer than `spacing`).
+pub(crate) fn graded_at_end(nodes: &[f64], spacing: f64) -> Vec<f64> {
+    let end = nodes[nodes.len() - 1];
+    if nodes.len() < 2 || end - nodes[nodes.len() - 2] <= spacing {
+        return nodes.to_vec();
+    }
+    let mut tail = vec![end];
+    let (mut x, mut dx) = (end, spacing);
+    let mut local = dx;
+    loop {
+        let next = x - dx;
+        let i = nodes.partition_point(|&n| n < next);
+        if i == 0 {
+            break;
+        }
+        local = nodes[i] - nodes[i - 1];
+        if dx >= local {
+            break;
+        }
+        tail.push(next);
+        x = next;
+        dx *= LAYER_GROWTH;
+    }
+    nodes
+        .iter()
+        .copied()
+        .filter(|&n| n < x - 0.5 * local.min(dx))
+        .chain(tail.into_iter().rev())
+        .collect()
 }

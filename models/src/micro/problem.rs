@@ -5,10 +5,10 @@
 use tabor_framework::prelude::*;
 
 use super::bulge::{solve_bulge, BulgeState};
-use super::mesh::micro_mesh;
+use super::mesh::{edge_layer, micro_mesh};
 use super::model::{Geometry, Micro};
 use super::parameters::MicroParameters;
-use super::split::{outer_stretch, split_mesh};
+use super::split::{clamp_width, outer_stretch, split_mesh};
 use crate::error::{check_non_negative, check_positive, ModelError};
 use crate::structure::{Membrane, Structure};
 use crate::tabor::{check_nu, combined_lambda, Dimensionless};
@@ -177,9 +177,13 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
         bulge: Option<BulgeState>,
     ) -> Result<Self, ModelError> {
         let curvature = bulge.as_ref().map_or(0.0, |b| b.curvature);
+        let layer = edge_layer(&model);
         let mesh = match model.geometry {
-            Geometry::Disc => micro_mesh(model.rf, lambda, spacing, curvature),
-            Geometry::Split => split_mesh(lambda, spacing, model.outer_stretch),
+            Geometry::Disc => micro_mesh(model.rf, lambda, spacing, curvature, layer),
+            Geometry::Split => {
+                let layer = layer.map(|w| clamp_width(w, model.rf, model.outer_stretch));
+                split_mesh(lambda, spacing, model.outer_stretch, layer)
+            }
         }
         .map_err(tabor_framework::error::SetupError::from)?;
         let split = model.geometry == Geometry::Split;

@@ -30,6 +30,8 @@ use tabor_framework::error::MeshError;
 use tabor_framework::mesh::Mesh;
 use tabor_framework::Scalar;
 
+use super::mesh::{graded_at_end, layer_spacing};
+
 /// `(R, dR/dξ)` on the inner side.
 #[inline]
 pub fn inner<D: Scalar>(xi: f64, a: D) -> (D, D) {
@@ -95,11 +97,18 @@ const GROWTH: f64 = 1.1;
 /// ([`outer_stretch`]; the far-field spacing shrinks by `1/(1 + stretch)`): radial spacing
 /// `h √(min(1, 10/λ))` at the cut for contact radii up to `2√λ + 2`
 /// (an upper bound of the contact radius along a retraction), growing by
-/// 10 % per interval away from it up to `0.8 h`.
+/// 10 % per interval away from it up to `0.8 h`; and graded towards the
+/// clamp at `ξ = 0` to resolve a structure's boundary layer there of width
+/// `edge_layer` in `ξ` (see [`clamp_width`]).
 ///
 /// # Errors
 /// [`MeshError`] for non-positive or non-finite input.
-pub fn split_mesh(lambda: f64, h: f64, stretch: f64) -> Result<Mesh, MeshError> {
+pub fn split_mesh(
+    lambda: f64,
+    h: f64,
+    stretch: f64,
+    edge_layer: Option<f64>,
+) -> Result<Mesh, MeshError> {
     if !(h > 0.0 && lambda > 0.0 && lambda.is_finite() && h.is_finite() && stretch >= 0.0) {
         return Err(MeshError::Grading {
             focus: lambda,
@@ -121,5 +130,15 @@ pub fn split_mesh(lambda: f64, h: f64, stretch: f64) -> Result<Mesh, MeshError> 
         from_cut.push(x);
         dx = (dx * GROWTH).min(max_spacing);
     }
+    if let Some(width) = edge_layer {
+        from_cut = graded_at_end(&from_cut, layer_spacing(width, h));
+    }
     Mesh::from_nodes(from_cut.iter().rev().map(|d| 1.0 - d).collect())
+}
+
+/// A width `width` in `R` at the clamp as a width in `ξ` on the outer side
+/// of a hole `rf` with stretch `k`: divided by the largest `|dR/dξ|` there
+/// over the contact radii, `𝓡_f g'(1)` (at `a → 0`).
+pub fn clamp_width(width: f64, rf: f64, k: f64) -> f64 {
+    width / (rf * stretched_cubic(1.0, k).1)
 }

@@ -17,8 +17,10 @@
 //! README's "Adding a structure".
 
 mod membrane;
+mod plate;
 
 pub use membrane::Membrane;
+pub use plate::{Plate, BENDING};
 
 use std::ops::{Add, Div, Mul};
 
@@ -91,6 +93,14 @@ pub trait Structure: Clone + std::fmt::Debug + Send + Sync {
     /// The flat, unloaded state at displacement `delta` under radial
     /// tension `tension` (where the start's homotopy begins).
     fn flat(&self, delta: f64, tension: f64) -> Vec<f64>;
+
+    /// Width in `R` of a boundary layer the structure has at the clamp
+    /// under radial tension `tension` with its own parameters `own`, which
+    /// the shared meshes then resolve there; `None` (the default) for none.
+    fn edge_layer(&self, own: &[f64], tension: f64) -> Option<f64> {
+        let _ = (own, tension);
+        None
+    }
 
     /// Number of states (the length of [`Structure::state_names`]).
     fn states(&self) -> usize {
