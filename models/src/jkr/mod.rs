@@ -3,6 +3,8 @@
 
 mod branch;
 mod model;
+mod plate;
 
 pub use branch::{MacroBranch, MacroInput, MacroProblem, MacroPullOff};
 pub use model::{Jkr, JkrParameters};
+pub use plate::{PlateJkr, PlateState};
