@@ -14,6 +14,7 @@
 pub mod cli;
 pub mod config;
 pub mod exit;
+pub mod figure;
 pub mod input;
 pub mod interrupt;
 pub mod jobs;

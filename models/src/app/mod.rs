@@ -11,6 +11,8 @@
 //! * [`sweep`] over a [`SweepSpec`] → [`SweepOutcome`], rows in order;
 //! * [`curve`] → [`Curve`], the retraction branch F(H);
 //! * [`macro_branch`] over a [`MacroJob`] → [`MacroReport`], the JKR-type model;
+//! * [`map`] over a [`MapSpec`] → [`MapOutcome`], F_c on a log grid of
+//!   two parameters, rows in parallel;
 //! * [`bradley`] → [`BradleyReport`], the rigid and pressurized Bradley
 //!   values and their curves.
 //!
@@ -24,6 +26,8 @@ mod derived;
 mod error;
 mod input;
 mod macro_job;
+mod map;
+mod map_axis;
 mod pulloff;
 mod sweep;
 mod sweep_threads;
@@ -35,6 +39,8 @@ pub use curve::{check_h_max, curve, Curve, CurvePoint, Ended, H_MAX_ABOVE};
 pub use error::AppError;
 pub use input::{graphene_example, Input, DEFAULT_NU, TOLERANCE_RANGE};
 pub use macro_job::{macro_branch, macro_problem, MacroJob, MacroReport, MacroSi, MACRO_INTERVALS};
+pub use map::{map, MapCsvRow, MapOutcome, MapPoint, MapRow, MapSpec};
+pub use map_axis::{MapAxis, MapRange, MAP_POINTS};
 pub use pulloff::{pull_off, PullOffReport};
 pub use sweep::{check_points, sweep, SweepOutcome, SweepRow, SweepSpec, Swept, POINTS};
 pub use validity::{Validity, MAX_CONTACT_OVER_RS, MAX_SLOPE, MAX_STRAIN};

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
-use tabor_models::app::Swept;
+use tabor_models::app::{MapAxis, Swept};
 
 use crate::input::{RawInput, RawMacro};
 use crate::reproduce::job::Figure;
@@ -29,6 +29,11 @@ pub struct Cli {
 /// The swept parameter, read by [`Swept`]'s own spelling.
 fn swept() -> impl TypedValueParser<Value = Swept> {
     PossibleValuesParser::new(Swept::ALL.map(Swept::flag)).try_map(|s| s.parse::<Swept>())
+}
+
+/// A map axis, read by [`MapAxis`]'s own spelling.
+fn map_axis() -> impl TypedValueParser<Value = MapAxis> {
+    PossibleValuesParser::new(MapAxis::ALL.map(MapAxis::flag)).try_map(|s| s.parse::<MapAxis>())
 }
 
 /// The commands.
@@ -74,6 +79,43 @@ pub enum Command {
         /// Print the summary as one JSON object.
         #[arg(long)]
         json: bool,
+    },
+    /// F_c over a log grid of two parameters (CSV, SVG heatmap, HTML report).
+    #[command(allow_negative_numbers = true)]
+    Map {
+        /// The parameter along x (a row).
+        #[arg(long, value_parser = map_axis())]
+        x: MapAxis,
+        /// Its range, FROM:TO (log-spaced).
+        #[arg(long, allow_hyphen_values = true)]
+        x_range: String,
+        /// The parameter along y (one row per value).
+        #[arg(long, value_parser = map_axis())]
+        y: MapAxis,
+        /// Its range, FROM:TO.
+        #[arg(long, allow_hyphen_values = true)]
+        y_range: String,
+        /// Grid points, NXxNY.
+        #[arg(long, default_value = "21x21")]
+        points: String,
+        /// The fixed parameters (without the two mapped ones).
+        #[command(flatten)]
+        params: Params,
+        /// CSV output.
+        #[arg(long)]
+        out: PathBuf,
+        /// SVG heatmap.
+        #[arg(long)]
+        svg: Option<PathBuf>,
+        /// HTML report (default: --out with the extension .html).
+        #[arg(long)]
+        html: Option<PathBuf>,
+        /// A point to mark on the heatmap, X,Y.
+        #[arg(long, allow_hyphen_values = true)]
+        mark: Option<String>,
+        /// Parallel jobs (rows at once); default: all cores.
+        #[arg(long)]
+        jobs: Option<usize>,
     },
     /// The whole force-displacement branch F(H) with stability flags.
     #[command(allow_negative_numbers = true)]

@@ -9,7 +9,7 @@ pub use args::{Cli, Command, MacroParams, Params};
 use clap::Parser;
 
 use crate::exit::{self, JobError};
-use crate::jobs::{bradley, curve, example, macro_job, pulloff, sweep};
+use crate::jobs::{bradley, curve, example, macro_job, map, pulloff, sweep};
 use crate::naming::Naming;
 use crate::{config, interrupt, output, reproduce};
 
@@ -44,6 +44,31 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
                 .raw()
                 .sweep(parameter, (from, to, points), Naming::Cli)?;
             sweep::checked(&spec, &out, (jobs, json), Naming::Cli)
+        }
+        Command::Map {
+            x,
+            x_range,
+            y,
+            y_range,
+            points,
+            params,
+            out,
+            svg,
+            html,
+            mark,
+            jobs,
+        } => {
+            let args = map::MapArgs {
+                x: (x, x_range),
+                y: (y, y_range),
+                points,
+                out,
+                svg,
+                html,
+                mark,
+                jobs,
+            };
+            map::run(&params.raw(), &args)
         }
         Command::Curve {
             params,

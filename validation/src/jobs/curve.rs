@@ -8,7 +8,7 @@ use tabor_models::error::readable;
 
 use crate::exit::JobError;
 use crate::interrupt;
-use crate::plot::{line_plot, Axes, Series, Style};
+use crate::plot::{line_plot, Axes, Mark, Series, Style};
 
 /// `tabor curve`: the curve to `out` (checked writable before the solve)
 /// and the summary (`wrote c.csv (57 points, ended: reached H = 0)`), or
@@ -63,24 +63,73 @@ pub fn write_csv(path: &Path, points: &[CurvePoint]) -> Result<(), JobError> {
     crate::output::write_csv(path, points)
 }
 
-/// Write a curve as SVG: stable parts and unstable parts as separate series,
-/// with the Bradley (2) and JKR-type (1) limits as dashed lines.
+/// The units a curve is drawn in: the paper's dimensionless H and
+/// F/(πγR_s), or, for SI input, the displacement δ in nm and the force in nN.
+#[derive(Clone, Copy, Debug)]
+pub enum Units {
+    /// H = Δ − 1 − W_c and F/(πγR_s).
+    Dimensionless,
+    /// δ = (H + offset) z0 in nm and F πγR_s in nN.
+    Si {
+        /// z0, m.
+        z0: f64,
+        /// Δ − H = 1 + W_c.
+        offset: f64,
+        /// πγR_s, N.
+        force: f64,
+    },
+}
+
+impl Units {
+    /// The units of `input` at pull-off `report` (SI when the input is).
+    pub fn of(input: &Input, report: &app::PullOffReport) -> Self {
+        match input.si {
+            Some(si) => Self::Si {
+                z0: si.z0,
+                offset: report.delta_c - report.h_c,
+                force: std::f64::consts::PI * si.gamma * si.rs,
+            },
+            None => Self::Dimensionless,
+        }
+    }
+
+    /// `(H, F)` in these units.
+    fn point(self, h: f64, f: f64) -> (f64, f64) {
+        match self {
+            Self::Dimensionless => (h, f),
+            Self::Si { z0, offset, force } => ((h + offset) * z0 / 1e-9, f * force / 1e-9),
+        }
+    }
+
+    /// The axis labels.
+    fn labels(self) -> (&'static str, &'static str) {
+        match self {
+            Self::Dimensionless => ("H = Δ − 1 − W_c (dimensionless)", "F / (πγR_s)"),
+            Self::Si { .. } => ("sphere displacement δ (nm)", "force F (nN)"),
+        }
+    }
+}
+
+/// Write a curve as SVG: stable parts and unstable parts as separate
+/// series, the pull-off point `(H_c, F_c)` marked and labelled, and in
+/// dimensionless units the Bradley (2) and JKR-type (1) limits dashed.
 ///
 /// # Errors
 /// [`JobError::Output`].
 pub fn write_svg(
     path: &Path,
     title: &str,
-    x_label: &str,
-    x_scale: f64,
+    units: Units,
+    pull_off: (f64, f64),
     points: &[CurvePoint],
 ) -> Result<(), JobError> {
     // Runs of equal stability, so that no line joins the two stable branches.
     let mut runs: Vec<(bool, Vec<(f64, f64)>)> = Vec::new();
     for p in points {
+        let at = units.point(p.h, p.f);
         match runs.last_mut() {
-            Some((stable, run)) if *stable == p.stable => run.push((p.h * x_scale, p.f)),
-            _ => runs.push((p.stable, vec![(p.h * x_scale, p.f)])),
+            Some((stable, run)) if *stable == p.stable => run.push(at),
+            _ => runs.push((p.stable, vec![at])),
         }
     }
     let pick = |want: bool| -> Vec<Vec<(f64, f64)>> {
@@ -98,22 +147,34 @@ pub fn write_svg(
     let unstable = pick(false);
     if !unstable.is_empty() {
         series.push(Series {
-            label: "unstable (between jump-out and jump-in)".into(),
+            label: "unstable (jump-out to jump-in)".into(),
             segments: unstable,
             style: Style::Dashed,
             color: 1,
         });
     }
+    let at = units.point(pull_off.0, pull_off.1);
+    let label = match units {
+        Units::Dimensionless => format!("pull-off F_c = {:.4}", at.1),
+        Units::Si { .. } => format!("pull-off {:.1} nN at δ = {:.1} nm", at.1, at.0),
+    };
+    let marks = [Mark { at, label }];
+    let (x_label, y_label) = units.labels();
+    let levels: &[(f64, &str)] = match units {
+        Units::Dimensionless => &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],
+        Units::Si { .. } => &[],
+    };
     line_plot(
         path,
         &Axes {
             title,
             x_label,
-            y_label: "F / (pi gamma R_s)",
-            x_log: false,
+            y_label,
+            marks: &marks,
+            ..Default::default()
         },
         &series,
-        &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],
+        levels,
     )
     .map_err(JobError::Output)
 }

@@ -29,9 +29,9 @@ pub fn run() -> Result<(), JobError> {
     curve::write_csv(&csv, &points)?;
     curve::write_svg(
         &svg,
-        "Graphene, lambda_E = 10: retraction",
-        "H = delta/z0 - 1 (nm)",
-        si.z0 / 1e-9,
+        "Graphene (λ_E = 10) retracted from a 400 nm sphere",
+        curve::Units::of(&input, &report),
+        (report.h_c, report.f_c),
         &points,
     )?;
     println!();

@@ -5,5 +5,6 @@ pub mod bradley;
 pub mod curve;
 pub mod example;
 pub mod macro_job;
+pub mod map;
 pub mod pulloff;
 pub mod sweep;

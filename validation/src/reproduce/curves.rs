@@ -33,7 +33,7 @@ use tabor_models::traction::Lj39;
 
 use super::report::Row;
 use crate::exit::JobError;
-use crate::plot::{line_plot, Axes, Series, Style};
+use crate::plot::{active_x_range, line_plot, Axes, Series, Style};
 use crate::reference::Table;
 
 /// Start of the compared window, as a fraction of their pull-off H.
@@ -211,10 +211,10 @@ impl MicroCurve {
                 _ => runs.push((stable, vec![(h * x_scale, f)])),
             }
         }
-        let label = format!(
-            "lambda_E = {}, lambda_T = {}",
-            self.input.lambda_e, self.input.lambda_t
-        );
+        let mut label = format!("λ_E = {}", self.input.lambda_e);
+        if self.input.lambda_t.is_finite() {
+            label.push_str(&format!(", λ_T = {}", self.input.lambda_t));
+        }
         let pick = |want: bool| {
             runs.iter()
                 .filter(|(s, _)| *s == want)
@@ -223,13 +223,13 @@ impl MicroCurve {
         };
         vec![
             Series {
-                label: format!("tabor {label}"),
+                label,
                 segments: pick(true),
                 style: Style::Line,
                 color,
             },
             Series {
-                label: "tabor, unstable".into(),
+                label: "unstable (tabor)".into(),
                 segments: pick(false),
                 style: Style::Dashed,
                 color,
@@ -249,7 +249,8 @@ impl MicroCurve {
     }
 }
 
-/// Draw one F–H panel.
+/// Draw one F–H panel, over the H range where the curves differ (the
+/// detached tails at F ≈ 0 left out, as the paper's panels do).
 ///
 /// # Errors
 /// [`JobError::Output`].
@@ -265,8 +266,9 @@ pub fn panel(
         &Axes {
             title,
             x_label,
-            y_label: "F / (pi gamma R_s)",
-            x_log: false,
+            y_label: "F / (πγR_s)",
+            x_range: active_x_range(series, 0.02),
+            ..Default::default()
         },
         series,
         &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],

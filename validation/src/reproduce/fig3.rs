@@ -267,7 +267,7 @@ pub fn write_panels(dir: &Path, cases: &[Case]) -> Result<(), JobError> {
             })
             .collect();
         for (suffix, x_col, x_label) in [
-            ("delta", 1usize, "Delta bar (displacement / delta_*)"),
+            ("delta", 1usize, "Δ̄ (displacement / δ_*)"),
             ("radius", 0, "A (contact radius / a_*)"),
         ] {
             let mut series = Vec::new();
@@ -279,14 +279,14 @@ pub fn write_panels(dir: &Path, cases: &[Case]) -> Result<(), JobError> {
                     _ => c.input.pressure,
                 };
                 series.push(Series {
-                    label: format!("tabor, {varied} = {value}"),
+                    label: format!("{} = {value}", crate::figure::symbol(varied)),
                     segments: vec![c.points.iter().map(|p| (p[x_col], p[2])).collect()],
                     style: Style::Line,
                     color,
                 });
                 let theirs_x = if x_col == 1 { 3 } else { 0 };
                 series.push(Series {
-                    label: format!("authors, {varied} = {value}"),
+                    label: "authors".into(),
                     segments: vec![c
                         .points
                         .iter()
@@ -301,10 +301,14 @@ pub fn write_panels(dir: &Path, cases: &[Case]) -> Result<(), JobError> {
             line_plot(
                 &path,
                 &Axes {
-                    title: &format!("Fig 3{panel}: macro model, varying {varied}"),
+                    title: &format!(
+                        "Fig 3{panel}: macro model, varying {}",
+                        crate::figure::symbol(varied)
+                    ),
                     x_label,
-                    y_label: "F / (pi gamma R_s)",
+                    y_label: "F / (πγR_s)",
                     x_log: false,
+                    ..Default::default()
                 },
                 &series,
                 &[(1.0, "JKR-type limit 1")],

@@ -249,7 +249,7 @@ fn profile_series(states: &[State]) -> Result<[Vec<Series>; 3], JobError> {
                 color,
             })
         };
-        let label = format!("tabor lambda_E = {}", s.lambda_e);
+        let label = format!("λ_E = {}", s.lambda_e);
         panels[0].push(Series {
             label: label.clone(),
             segments: ours(1),
@@ -320,6 +320,7 @@ fn draw_profiles(dir: &Path, panels: &[Vec<Series>; 3]) -> Result<(), JobError> 
                 x_label: "r (nm)",
                 y_label: y,
                 x_log: false,
+                ..Default::default()
             },
             series,
             &levels,
@@ -359,10 +360,11 @@ fn energy_panel(dir: &Path, states: &[State]) -> Result<(), JobError> {
     line_plot(
         &dir.join("fig5d_adhesion_energy.svg"),
         &Axes {
-            title: "Fig 5d: U_ad / (pi gamma a^2)",
-            x_label: "lambda_E",
-            y_label: "U_ad / (pi gamma a^2)",
+            title: "Fig 5d: adhesion energy U_ad / (πγa²) at pull-off",
+            x_label: "λ_E",
+            y_label: "U_ad / (πγa²)",
             x_log: true,
+            ..Default::default()
         },
         &d,
         &[(1.0, "JKR-type limit 1")],

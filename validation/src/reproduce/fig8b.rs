@@ -236,10 +236,11 @@ fn plot(dir: &Path, ours: &[Vec<(f64, f64)>], m: &[Measurement]) -> Result<(), J
     line_plot(
         &dir.join("fig8b_experiments.svg"),
         &Axes {
-            title: "Fig 8b: experiments of Yu et al. on the lambda axis",
-            x_label: "lambda (4.14)",
-            y_label: "F_c / (pi gamma R_s)",
+            title: "Fig 8b: experiments of Yu et al. on the λ axis",
+            x_label: "λ (4.14)",
+            y_label: "F_c / (πγR_s)",
             x_log: true,
+            ..Default::default()
         },
         &series,
         &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],

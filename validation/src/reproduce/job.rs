@@ -103,7 +103,8 @@ fn part_rows(
 }
 
 /// Reproduce `figure` into `dir` on `jobs` threads: curves as CSV as they
-/// finish, SVG panels, `report.md`; fails (exit 1) if any row fails. Ctrl-C
+/// finish, SVG panels, `report.md` and `report.html` (the panels of this
+/// run inline, the rows coloured pass or fail); fails (exit 1) if any row fails. Ctrl-C
 /// stops after the current points, keeping what was written and reporting
 /// [`JobError::Interrupted`] (exit 130).
 ///
@@ -113,6 +114,7 @@ fn part_rows(
 /// comparison or an interruption.
 pub fn run(figure: Figure, dir: &Path, jobs: usize, json: bool) -> Result<(), JobError> {
     let started = std::time::Instant::now();
+    let since = std::time::SystemTime::now();
     check_dir(dir, None)?;
     let _stoppable = interrupt::Stoppable::begin();
     let bar = indicatif::ProgressBar::new(0);
@@ -127,6 +129,7 @@ pub fn run(figure: Figure, dir: &Path, jobs: usize, json: bool) -> Result<(), Jo
     bar.finish_and_clear();
     let seconds = started.elapsed().as_secs_f64();
     super::write_report(dir, &rows, seconds)?;
+    super::write_html(dir, &rows, (since, seconds))?;
     let failed = rows.iter().filter(|r| !r.pass).count();
     let report = dir.join("report.md").display().to_string();
     if json {

@@ -104,7 +104,7 @@ pub fn macro_curve(
     let all: Vec<(f64, f64)> = branch.points.iter().map(|p| (p.delta, p.f)).collect();
     let series = vec![
         Series {
-            label: format!("tabor macro, Gamma = {:.3e}", input.gamma),
+            label: format!("macro, Γ = {:.3e}", input.gamma),
             segments: vec![all],
             style: Style::Dashed,
             color,

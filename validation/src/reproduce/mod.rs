@@ -17,7 +17,7 @@ use std::path::Path;
 
 use rayon::prelude::*;
 
-pub use report::{write_report, Row};
+pub use report::{write_html, write_report, Row};
 
 use part::{CurveFigure, TableFigure};
 use pulloff_table::Reproduced;
@@ -114,7 +114,10 @@ pub fn table_panels(figure: TableFigure, dir: &Path, done: &[Reproduced]) -> Res
         } else {
             (
                 format!("fig{figure}_{g}.svg"),
-                format!("Fig {figure}: pull-off force, {}", g.replace('_', " ")),
+                format!(
+                    "Fig {figure}: pull-off force, {}",
+                    crate::figure::pairs_label(&g)
+                ),
             )
         };
         pulloff_table::plot(dir, &name, &title, &members)?;
@@ -274,7 +277,7 @@ fn panel_b(
         dir,
         &format!("fig{label}b.svg"),
         &format!("Fig {label}b: force-displacement, towards the Bradley limit"),
-        "H = Delta - 1",
+        "H = Δ − 1",
         &series,
     )?;
     Ok(rigid_row)
@@ -307,8 +310,8 @@ fn panel_c(
     curves::panel(
         dir,
         &format!("fig{label}c.svg"),
-        &format!("Fig {label}c: micro (against H/lambda) and macro (against Delta bar)"),
-        "H / lambda (micro), Delta bar (macro)",
+        &format!("Fig {label}c: micro (against H/λ) and macro (against Δ̄)"),
+        "H/λ (micro), Δ̄ (macro)",
         &series,
     )?;
     Ok(rows)

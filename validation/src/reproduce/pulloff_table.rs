@@ -202,17 +202,11 @@ impl serde::Serialize for TableRow {
 /// [`JobError::Output`].
 pub fn plot(dir: &Path, name: &str, title: &str, done: &[&Reproduced]) -> Result<(), JobError> {
     let mut series = Vec::new();
-    for (color, r) in done.iter().enumerate() {
-        let label = r
-            .spec
-            .file
-            .trim_end_matches(".csv")
-            .split("_vs_")
-            .nth(1)
-            .unwrap_or(&r.spec.file)
-            .to_string();
+    let files: Vec<&str> = done.iter().map(|r| r.spec.file.as_str()).collect();
+    let labels = crate::figure::distinguishing_labels(&files);
+    for (color, (r, label)) in done.iter().zip(labels).enumerate() {
         series.push(Series {
-            label: format!("tabor {label}"),
+            label,
             segments: vec![r
                 .ours
                 .iter()
@@ -236,14 +230,15 @@ pub fn plot(dir: &Path, name: &str, title: &str, done: &[&Reproduced]) -> Result
             color,
         });
     }
-    let x_name = done.first().map(|r| r.spec.x_name).unwrap_or("lambda");
+    let x_name = crate::figure::symbol(done.first().map(|r| r.spec.x_name).unwrap_or("lambda"));
     line_plot(
         &dir.join(name),
         &Axes {
             title,
-            x_label: x_name,
-            y_label: "F_c / (pi gamma R_s)",
+            x_label: &x_name,
+            y_label: "F_c / (πγR_s)",
             x_log: true,
+            ..Default::default()
         },
         &series,
         &[(2.0, "Bradley limit 2"), (1.0, "JKR-type limit 1")],
