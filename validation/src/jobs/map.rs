@@ -182,6 +182,22 @@ pub fn run(raw: &RawInput, args: &MapArgs) -> Result<(), JobError> {
     write(&spec, &outcome, args, (&html, mark, seconds))
 }
 
+/// The fixed parameters as JSON, the mapped ones named by their axis.
+fn fixed(spec: &MapSpec) -> String {
+    let mut value = serde_json::to_value(&spec.base).unwrap_or_default();
+    let part = if spec.base.si.is_some() {
+        "si"
+    } else {
+        "dimensionless"
+    };
+    for (axis, name) in [(spec.x.axis, "x axis"), (spec.y.axis, "y axis")] {
+        if let Some(v) = value.get_mut(part).and_then(|p| p.get_mut(axis.name())) {
+            *v = serde_json::Value::String(name.into());
+        }
+    }
+    value.to_string()
+}
+
 /// Write what `outcome` holds and say how it went.
 fn write(
     spec: &MapSpec,
@@ -256,7 +272,7 @@ fn write(
     let summary = vec![
         format!("{n_computed} of {requested} points computed ({warm} warm-started), {} failed, in {seconds:.1} s", failures.len()),
         format!("largest error estimate: {worst:.1e} relative to F_c; the CSV has every point's F_c_error"),
-        format!("fixed parameters: {}", serde_json::to_string(&spec.base).unwrap_or_default()),
+        format!("fixed parameters: {}", fixed(spec)),
         "regimes: Bradley-like λ < 0.1, transition 0.1–10, JKR-type λ > 10 (dashed lines)".into(),
     ];
     let table = Table {
