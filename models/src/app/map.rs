@@ -83,6 +83,13 @@ impl serde::Serialize for MapCsvRow<'_> {
     }
 }
 
+/// The values of both axes and the grid points, `points[row][column]`.
+pub(super) struct Grid {
+    xs: Vec<f64>,
+    ys: Vec<f64>,
+    points: Vec<Vec<GridPoint>>,
+}
+
 /// What a map computed.
 #[derive(Debug)]
 pub struct MapOutcome {
@@ -114,11 +121,11 @@ impl MapSpec {
     /// # Errors
     /// [`AppError`] for axes that do not fit the input, a bad range, or a
     /// grid point out of range (named after the axis parameter).
-    pub(super) fn grid(&self) -> Result<(Vec<f64>, Vec<f64>, Vec<Vec<GridPoint>>), AppError> {
+    pub(super) fn grid(&self) -> Result<Grid, AppError> {
         check_axes(&self.base, self.x.axis, self.y.axis)?;
         let xs = self.x.values("x")?;
         let ys = self.y.values("y")?;
-        let grid = ys
+        let points = ys
             .iter()
             .map(|&y| {
                 xs.iter()
@@ -126,7 +133,7 @@ impl MapSpec {
                     .collect::<Result<Vec<_>, _>>()
             })
             .collect::<Result<Vec<_>, _>>()?;
-        Ok((xs, ys, grid))
+        Ok(Grid { xs, ys, points })
     }
 }
 
@@ -143,7 +150,11 @@ pub fn map(
     cancel: &Cancel,
     progress: &(dyn Fn() + Sync),
 ) -> Result<MapOutcome, AppError> {
-    let (xs, ys, grid) = spec.grid()?;
+    let Grid {
+        xs,
+        ys,
+        points: grid,
+    } = spec.grid()?;
     let law = spec.base.law.build()?;
     let lambda: Vec<Vec<f64>> = grid
         .iter()

@@ -6,7 +6,7 @@
 
 use std::fmt::Write;
 
-use super::contour::level_segments;
+use super::contour::{level_segments, Segment};
 use super::{decade_label, escape};
 
 /// What a heatmap shows. Both axes are log-spaced grids (either direction).
@@ -252,7 +252,7 @@ fn short(v: f64) -> String {
 
 /// Segments as one SVG path.
 fn path(
-    segments: &[((f64, f64), (f64, f64))],
+    segments: &[Segment],
     px: &dyn Fn((f64, f64)) -> (f64, f64),
     stroke: &str,
     width: &str,
