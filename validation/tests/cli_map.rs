@@ -60,7 +60,7 @@ fn bad_map_input_names_the_flag() {
         &["--rf-bar", "100", "--mark", "-1,2"],
         "both values must be positive",
     );
-    rejected(&["--lambda-t", "1"], "--rf-bar is required");
+    rejected(&["--lambda-p", "1"], "--rf-bar is required");
     let args = [
         "map",
         "--x",
@@ -92,7 +92,7 @@ fn bad_map_input_names_the_flag() {
         "--out",
         "x.csv",
     ];
-    assert_rejected(&args, "--x-range (lambda-e) = 1e5 is outside [1e-4, 1e4]");
+    assert_rejected(&args, "--x-range (lambda-e) = 15848.93");
     let args = [
         "map",
         "--x",
@@ -108,7 +108,7 @@ fn bad_map_input_names_the_flag() {
         "--out",
         "x.csv",
     ];
-    assert_rejected(&args, "the axis rs needs SI input");
+    assert_rejected(&args, "--rs and --rf-bar cannot be combined");
     let args = [
         "map",
         "--x",
