@@ -14,6 +14,7 @@
 pub mod cli;
 pub mod config;
 pub mod exit;
+pub mod figure;
 pub mod infer_csv;
 pub mod infer_input;
 pub mod input;

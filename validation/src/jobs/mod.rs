@@ -7,5 +7,6 @@ pub mod example;
 pub mod infer;
 pub mod infer_batch;
 pub mod macro_job;
+pub mod map;
 pub mod pulloff;
 pub mod sweep;
