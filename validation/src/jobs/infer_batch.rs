@@ -211,15 +211,16 @@ fn draw(path: &Path, outcome: &BatchOutcome, name: &str) -> Result<(), String> {
         }
     }
     let y_label = if name == "gamma" {
-        "gamma (J/m^2)".to_string()
+        "γ (J/m²)".to_string()
     } else {
         format!("{name} (N/m)")
     };
     let axes = Axes {
         title: &format!("{name} inferred from each pull-off force (full model)"),
-        x_label: "Tabor parameter lambda",
+        x_label: "Tabor parameter λ",
         y_label: &y_label,
         x_log: true,
+        ..Default::default()
     };
     plot::line_plot(path, &axes, &series, &[])
 }
