@@ -15,6 +15,7 @@
 
 use num_dual::{Dual64, DualSVec64};
 
+use crate::discretise::gauss::{self, Derivatives};
 use crate::discretise::Scheme;
 use crate::mesh::Mesh;
 use crate::model::Model;
@@ -232,51 +233,24 @@ impl<M: Model> Assembly<'_, M> {
 
     fn assemble<const N: usize>(&self, u: &[f64], jac: &mut Jacobian) {
         let m = self.model.states();
-        let read = self.model.read_states();
         let k = self.active.len();
         let (w, wd) = (2 * m + k, m + k);
-        // Seeded directions: the states `f` reads, then the active parameters;
-        // direction `t` is column `t` (a state) or `m + t − read` (a parameter)
-        // of the local derivative `[∂f/∂y | ∂f/∂p]`, whose other columns stay zero.
-        let directions = read + k;
-        let columns: Vec<usize> = (0..directions)
-            .map(|t| if t < read { t } else { m + t - read })
-            .collect();
         let n = self.mesh.intervals();
         let x = self.mesh.nodes();
-        let zero = DualSVec64::<N>::from(0.0);
-        let mut p: Vec<DualSVec64<N>> = self.params.iter().map(|&v| v.into()).collect();
-        let mut y = vec![zero; m];
-        let mut f = vec![zero; m];
         let pbase = (n + 1) * m;
-        let units = Units::<N>::new();
-        // f and [∂f/∂y | ∂f/∂p] at (x, state), directions `lo..lo+N`.
-        let mut derivatives = |xv: f64, state: &[f64], value: &mut [f64], d: &mut [f64]| {
-            for lo in (0..directions).step_by(N) {
-                for (j, (yj, &v)) in y.iter_mut().zip(state).enumerate() {
-                    if j < read {
-                        units.seed(yj, v, j, lo);
-                    } else {
-                        constant(yj, v);
-                    }
-                }
-                for (s, &idx) in self.active.iter().enumerate() {
-                    units.seed(&mut p[idx], u[pbase + s], read + s, lo);
-                }
-                self.model.rhs(xv, &y, &p, &mut f);
-                let targets = &columns[lo..(lo + N).min(directions)];
-                let contiguous = lo == 0 && k == 0 && read == N;
-                for ((fr, row), out) in f.iter().zip(d.chunks_exact_mut(wd)).zip(&mut *value) {
-                    *out = fr.re;
-                    match &fr.eps.0 {
-                        // All N directions are the leading states: one fixed-size copy.
-                        Some(v) if contiguous => row[..N].copy_from_slice(v.as_slice()),
-                        Some(v) => targets.iter().zip(v.iter()).for_each(|(&c, &e)| row[c] = e),
-                        None => targets.iter().for_each(|&c| row[c] = 0.0),
-                    }
-                }
-            }
-        };
+        let mut derivatives =
+            rhs_derivatives::<M, N>(self.model, self.params, (self.active, &u[pbase..]));
+        if let Scheme::Gauss { points } = self.scheme {
+            gauss::jacobian_blocks(
+                (x, points),
+                (m, k),
+                &u[..pbase],
+                &mut derivatives,
+                &mut jac.blocks,
+            );
+            self.boundary_jacobian::<N>(u, jac);
+            return;
+        }
         // Each node's f and derivatives serve the two intervals that share
         // it: the right end of one interval is kept as the left end of the
         // next (the box scheme reads neither, and they stay zero).
@@ -359,6 +333,78 @@ impl<M: Model> Assembly<'_, M> {
             &p,
             &mut r[n * m..n * m + nb],
         );
+    }
+}
+
+/// `f` and `[∂f/∂y | ∂f/∂p]` (row-major `m × (m + k)`) at `(x, state)` as
+/// a closure `(x, state, value, d)`: one evaluation of `f` per `N` seeded
+/// directions — the states `f` reads ([`Model::read_states`]), then the
+/// `k` active parameters at `active_values`; direction `t` is column `t`
+/// (a state) or `m + t − read` (a parameter) of `d`, whose other columns
+/// are left as they are (zero in a fresh buffer).
+pub(crate) fn rhs_derivatives<'a, M: Model, const N: usize>(
+    model: &'a M,
+    params: &[f64],
+    (active, active_values): (&'a [usize], &'a [f64]),
+) -> impl FnMut(f64, &[f64], &mut [f64], &mut [f64]) + 'a {
+    let m = model.states();
+    let read = model.read_states();
+    let k = active.len();
+    let wd = m + k;
+    let directions = read + k;
+    let columns: Vec<usize> = (0..directions)
+        .map(|t| if t < read { t } else { m + t - read })
+        .collect();
+    let zero = DualSVec64::<N>::from(0.0);
+    let mut p: Vec<DualSVec64<N>> = params.iter().map(|&v| v.into()).collect();
+    let mut y = vec![zero; m];
+    let mut f = vec![zero; m];
+    let units = Units::<N>::new();
+    move |xv: f64, state: &[f64], value: &mut [f64], d: &mut [f64]| {
+        for lo in (0..directions).step_by(N) {
+            for (j, (yj, &v)) in y.iter_mut().zip(state).enumerate() {
+                if j < read {
+                    units.seed(yj, v, j, lo);
+                } else {
+                    constant(yj, v);
+                }
+            }
+            for (s, &idx) in active.iter().enumerate() {
+                units.seed(&mut p[idx], active_values[s], read + s, lo);
+            }
+            model.rhs(xv, &y, &p, &mut f);
+            let targets = &columns[lo..(lo + N).min(directions)];
+            let contiguous = lo == 0 && k == 0 && read == N;
+            for ((fr, row), out) in f.iter().zip(d.chunks_exact_mut(wd)).zip(&mut *value) {
+                *out = fr.re;
+                match &fr.eps.0 {
+                    // All N directions are the leading states: one fixed-size copy.
+                    Some(v) if contiguous => row[..N].copy_from_slice(v.as_slice()),
+                    Some(v) => targets.iter().zip(v.iter()).for_each(|(&c, &e)| row[c] = e),
+                    None => targets.iter().for_each(|&c| row[c] = 0.0),
+                }
+            }
+        }
+    }
+}
+
+/// Calls `body` with [`rhs_derivatives`] for the size class of the seeded
+/// directions.
+pub(crate) fn with_rhs_derivatives<M: Model, R>(
+    model: &M,
+    params: &[f64],
+    active: (&[usize], &[f64]),
+    body: impl FnOnce(&mut Derivatives) -> R,
+) -> R {
+    match model.read_states() + active.0.len() {
+        0..=2 => body(&mut rhs_derivatives::<M, 2>(model, params, active)),
+        3..=4 => body(&mut rhs_derivatives::<M, 4>(model, params, active)),
+        5..=6 => body(&mut rhs_derivatives::<M, 6>(model, params, active)),
+        7..=8 => body(&mut rhs_derivatives::<M, 8>(model, params, active)),
+        9..=12 => body(&mut rhs_derivatives::<M, 12>(model, params, active)),
+        13..=16 => body(&mut rhs_derivatives::<M, 16>(model, params, active)),
+        17..=24 => body(&mut rhs_derivatives::<M, 24>(model, params, active)),
+        _ => body(&mut rhs_derivatives::<M, 32>(model, params, active)),
     }
 }
 

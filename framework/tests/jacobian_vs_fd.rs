@@ -47,7 +47,11 @@ fn check<M: Model + Clone>(model: M, free: &[&str], scheme: Scheme) {
 
 #[test]
 fn every_framework_model() {
-    for scheme in [Scheme::Collocation, Scheme::FiniteDifference] {
+    let gauss = (2..=7).map(|points| Scheme::Gauss { points });
+    for scheme in [Scheme::Collocation, Scheme::FiniteDifference]
+        .into_iter()
+        .chain(gauss)
+    {
         check(Bratu, &[], scheme);
         check(Gelfand, &[], scheme);
         check(LinearPair, &[], scheme);
@@ -58,13 +62,36 @@ fn every_framework_model() {
 
 #[test]
 fn extended_fold_system() {
-    let mesh = Mesh::uniform(0.0, 1.0, 8).unwrap();
-    let problem = BvpProblem::new(Gelfand, Scheme::Collocation, mesh).unwrap();
-    let extended = extended_problem(&problem, "lambda").unwrap();
-    let active = extended.free_parameters().to_vec();
-    let system = extended.discretised(&active);
-    let mut u = random(system.columns(), 7);
-    let n = u.len();
-    u[n - 1] = 2.0;
-    assert!(check_jacobian(&system, &u) < JAC_RTOL);
+    for scheme in [Scheme::Collocation, Scheme::Gauss { points: 3 }] {
+        let mesh = Mesh::uniform(0.0, 1.0, 8).unwrap();
+        let problem = BvpProblem::new(Gelfand, scheme, mesh).unwrap();
+        let extended = extended_problem(&problem, "lambda").unwrap();
+        let active = extended.free_parameters().to_vec();
+        let system = extended.discretised(&active);
+        let mut u = random(system.columns(), 7);
+        let n = u.len();
+        u[n - 1] = 2.0;
+        assert!(check_jacobian(&system, &u) < JAC_RTOL, "{scheme:?}");
+    }
+}
+
+/// The product `J v` by one residual in dual numbers (the Gauss stages
+/// carried through their chord steps) equals the assembled Jacobian's.
+#[test]
+fn gauss_jacobian_product() {
+    use tabor_framework::newton::NonlinearSystem;
+    let mesh = Mesh::graded(0.0, 1.0, 10, 0.0, 0.3).unwrap();
+    let mut problem = BvpProblem::new(Eigenvalue, Scheme::Gauss { points: 5 }, mesh).unwrap();
+    problem.free("mu").unwrap();
+    let active = problem.free_parameters().to_vec();
+    let system = problem.discretised(&active);
+    let (u, v) = (random(system.columns(), 3), random(system.columns(), 4));
+    let mut jac = system.new_jacobian();
+    system.jacobian(&u, &mut jac);
+    let (mut assembled, mut product) = (vec![0.0; jac.rows()], vec![0.0; jac.rows()]);
+    jac.apply(&v, &mut assembled);
+    system.jacobian_product(&u, &v, &mut product);
+    for (a, b) in assembled.iter().zip(&product) {
+        assert!((a - b).abs() <= 1e-12 * (1.0 + a.abs()), "{a} vs {b}");
+    }
 }

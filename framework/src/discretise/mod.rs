@@ -18,11 +18,15 @@
 //! depend on the mesh.
 
 mod collocation;
+mod dense;
 mod fd;
+pub(crate) mod gauss;
 
-pub(crate) use collocation::hermite;
 pub use collocation::residual_estimate;
+pub(crate) use dense::{Interpolant, Nodal};
+pub use gauss::POINTS as GAUSS_POINTS;
 
+use crate::jacobian::with_rhs_derivatives;
 use crate::model::Model;
 use crate::scalar::Scalar;
 use crate::unroll::with_constant;
@@ -37,6 +41,16 @@ pub enum Scheme {
     /// Fourth-order collocation: 3-stage Lobatto IIIA (Hermite–Simpson), the
     /// scheme of MATLAB's bvp4c and scipy's solve_bvp (Kierzenka & Shampine 2001).
     Collocation,
+    /// Gauss–Legendre collocation with `points` points per interval
+    /// (`2 ≤ points ≤ 7`, [`GAUSS_POINTS`]): order `2 points` at the nodes,
+    /// `points + 1` between them, the scheme of COLNEW and AUTO-07p. The
+    /// stage unknowns are condensed interval by interval (see
+    /// `discretise::gauss`), so the global system has the same block
+    /// structure as the other schemes; `f` is never evaluated at a node.
+    Gauss {
+        /// Collocation points per interval.
+        points: usize,
+    },
 }
 
 impl Scheme {
@@ -45,6 +59,7 @@ impl Scheme {
         match self {
             Self::FiniteDifference => 2,
             Self::Collocation => 4,
+            Self::Gauss { points } => 2 * points,
         }
     }
 
@@ -120,8 +135,9 @@ impl Scheme {
         let wd = m + k;
         let w = 2 * m + k;
         let (wa, wm, c) = match self {
-            Self::FiniteDifference => (0.0, 1.0, 0.0),
             Self::Collocation => (1.0 / 6.0, 4.0 / 6.0, h / 8.0),
+            // The box scheme; Gauss blocks come from `gauss::jacobian_blocks`.
+            _ => (0.0, 1.0, 0.0),
         };
         let (inv_h, scale) = (1.0 / h, -wm * c);
         let rows = da
@@ -167,7 +183,7 @@ impl Scheme {
     /// Collocation evaluates `f` once per node (each node's value serves the
     /// two intervals that share it) and once per midpoint: `2N + 1`
     /// evaluations of `f` instead of `3N`. The box scheme needs only the
-    /// midpoints.
+    /// midpoints; the Gauss scheme solves each interval's stage equations.
     #[inline]
     pub(crate) fn interval_residuals<M: Model, D: Scalar>(
         self,
@@ -199,6 +215,12 @@ impl Scheme {
                     let ends = (&values[i * m..(i + 2) * m], &f[i * m..(i + 2) * m]);
                     collocation::lobatto_residual(model, (xs[0], xs[1]), ends, p, &mut scratch, r);
                 }
+            }
+            Self::Gauss { points } => {
+                let real: Vec<f64> = p.iter().map(|v| v.re()).collect();
+                with_rhs_derivatives(model, &real, (&[], &[]), |derivatives| {
+                    gauss::residuals(model, (x, points), (values, p), derivatives, out)
+                });
             }
         }
     }

@@ -4,7 +4,7 @@
 use thiserror::Error;
 
 use super::{BvpProblem, Guess, Solution};
-use crate::discretise::residual_estimate;
+use crate::discretise::{gauss, residual_estimate, Scheme};
 use crate::error::{NonFiniteEstimate, SolveError};
 use crate::model::Model;
 use crate::newton::NewtonOptions;
@@ -52,13 +52,22 @@ pub enum AdaptiveError {
 
 impl<M: Model> BvpProblem<M> {
     /// Per-interval residual error estimate of a solution on its own mesh
-    /// (see [`residual_estimate`]).
+    /// (see [`residual_estimate`]; for the Gauss scheme the residual of its
+    /// collocation polynomial, never evaluated at a node).
     ///
     /// # Errors
     /// [`NonFiniteEstimate`] for the first interval whose estimate is NaN or
     /// infinite (a right-hand side that is not finite at a node, such as a
     /// singular term at `x = 0` without its limit).
     pub fn residual_estimate(&self, solution: &Solution) -> Result<Vec<f64>, NonFiniteEstimate> {
+        if let Scheme::Gauss { points } = self.scheme {
+            return gauss::residual_estimate(
+                &self.model,
+                &solution.nodal(),
+                &solution.params,
+                (points, &solution.interpolant),
+            );
+        }
         residual_estimate(
             &self.model,
             &solution.mesh,

@@ -12,8 +12,9 @@ pub use solution::Solution;
 pub use system::Discretised;
 
 use crate::augmented::Augmented;
-use crate::discretise::Scheme;
+use crate::discretise::{gauss, Interpolant, Nodal, Scheme, GAUSS_POINTS};
 use crate::error::{MeshError, SetupError, SolveError};
+use crate::jacobian::with_rhs_derivatives;
 use crate::jacobian::Assembly;
 use crate::linalg::LinearSolver;
 use crate::mesh::Mesh;
@@ -47,8 +48,19 @@ impl<M: Model> BvpProblem<M> {
     /// A problem with every parameter fixed at the model's starting value.
     ///
     /// # Errors
-    /// [`SetupError::Mesh`] if the mesh does not span the model's domain.
+    /// [`SetupError::Mesh`] if the mesh does not span the model's domain,
+    /// [`SetupError::OutOfRange`] for a Gauss scheme with a number of points
+    /// outside [`GAUSS_POINTS`].
     pub fn new(model: M, scheme: Scheme, mesh: Mesh) -> Result<Self, SetupError> {
+        if let Scheme::Gauss { points } = scheme {
+            if !(GAUSS_POINTS.0..=GAUSS_POINTS.1).contains(&points) {
+                return Err(SetupError::OutOfRange {
+                    name: "Gauss collocation points".to_string(),
+                    value: points as f64,
+                    range: format!("{} ..= {}", GAUSS_POINTS.0, GAUSS_POINTS.1),
+                });
+            }
+        }
         let (a, b) = model.domain();
         let (mesh_a, mesh_b) = mesh.domain();
         let tol = 1e-12 * (b - a).abs().max(1.0);
@@ -228,6 +240,12 @@ impl<M: Model> BvpProblem<M> {
         let m = self.model.states();
         let m_inner = self.model.inner.states();
         let mut values = Vec::with_capacity(m * self.mesh.nodes().len());
+        let transfer = match guess {
+            Guess::Solution(s) if s.states == m => {
+                Some(Interpolant::hermite(&self.model, &s.nodal(), &s.params))
+            }
+            _ => None,
+        };
         for &x in self.mesh.nodes() {
             match guess {
                 Guess::Function(f) => {
@@ -248,7 +266,11 @@ impl<M: Model> BvpProblem<M> {
                             expected: m,
                         });
                     }
-                    values.extend(self.interpolate(s, x));
+                    if let Some(transfer) = &transfer {
+                        let (mut y, mut dy) = (vec![0.0; m], vec![0.0; m]);
+                        transfer.evaluate(&s.nodal(), x, &mut y, &mut dy);
+                        values.extend(y);
+                    }
                 }
                 Guess::Values(v) => {
                     if v.len() != m * self.mesh.nodes().len() {
@@ -264,30 +286,22 @@ impl<M: Model> BvpProblem<M> {
         Ok(values)
     }
 
-    /// All states of `solution` at `x` by the C¹ cubic Hermite interpolant
-    /// (slopes from this problem's right-hand side): fourth-order accurate,
-    /// so a solution moved to a refined mesh stays a good Newton start even
-    /// across sharp layers. Falls back to linear interpolation where the
-    /// right-hand side is not finite.
-    fn interpolate(&self, solution: &Solution, x: f64) -> Vec<f64> {
-        let m = solution.states;
-        let nodes = solution.mesh.nodes();
-        let i = solution.mesh.locate(x);
-        let (ya, yb) = (
-            &solution.values[i * m..(i + 1) * m],
-            &solution.values[(i + 1) * m..(i + 2) * m],
-        );
-        let (mut fa, mut fb) = (vec![0.0; m], vec![0.0; m]);
-        self.model.rhs(nodes[i], ya, &solution.params, &mut fa);
-        self.model.rhs(nodes[i + 1], yb, &solution.params, &mut fb);
-        if fa.iter().chain(&fb).any(|v| !v.is_finite()) {
-            return solution.at(x);
+    /// The scheme's interpolant of nodal `values` (see `discretise::dense`).
+    fn interpolant(&self, values: &[f64], params: &[f64]) -> Interpolant {
+        let nodal = Nodal {
+            mesh: &self.mesh,
+            values,
+            states: self.model.states(),
+        };
+        match self.scheme {
+            Scheme::Gauss { points } => {
+                let slopes = with_rhs_derivatives(&self.model, params, (&[], &[]), |d| {
+                    gauss::slopes((self.mesh.nodes(), points), nodal.states, values, d)
+                });
+                Interpolant::Collocation { points, slopes }
+            }
+            _ => Interpolant::hermite(&self.model, &nodal, params),
         }
-        let h = nodes[i + 1] - nodes[i];
-        let t = ((x - nodes[i]) / h).clamp(0.0, 1.0);
-        let (mut y, mut dy) = (vec![0.0; m], vec![0.0; m]);
-        crate::discretise::hermite(ya, yb, &fa, &fb, h, t, &mut y, &mut dy);
-        y
     }
 
     /// The unknown vector (nodal values, then the given active parameters).
@@ -334,7 +348,9 @@ impl<M: Model> BvpProblem<M> {
             &[],
             &mut outputs,
         );
+        let interpolant = self.interpolant(&values, &params);
         Solution {
+            interpolant,
             mesh: self.mesh.clone(),
             states: m,
             values,

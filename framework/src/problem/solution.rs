@@ -1,5 +1,7 @@
-//! [`Solution`]: nodal values on a mesh with the parameters and outputs.
+//! [`Solution`]: nodal values on a mesh with the parameters and outputs,
+//! and its dense output between the nodes.
 
+use crate::discretise::{Interpolant, Nodal};
 use crate::mesh::Mesh;
 
 /// A solution on a mesh.
@@ -23,6 +25,9 @@ pub struct Solution {
     pub newton_iterations: usize,
     /// Final scaled residual norm of the Newton run.
     pub newton_residual: f64,
+    /// The scheme's interpolant, made with the solution from its values.
+    #[serde(skip)]
+    pub(crate) interpolant: Interpolant,
 }
 
 impl Solution {
@@ -36,15 +41,38 @@ impl Solution {
             .collect()
     }
 
-    /// All states at `x`, linearly interpolated (a starting guess on another mesh).
+    /// All states at `x` (clamped to the mesh) by the interpolant of the
+    /// scheme that computed the solution — dense output as accurate as the
+    /// scheme between its nodes: the cubic Hermite interpolant of Lobatto
+    /// IIIA (order 4; also used for the box scheme), the collocation
+    /// polynomial of Gauss with `s` points (order `s + 1`). Intervals with a
+    /// non-finite nodal slope fall back to linear interpolation.
+    ///
+    /// The interpolant is made from the values when the solution is; edit
+    /// `values` and it no longer matches them.
     pub fn at(&self, x: f64) -> Vec<f64> {
-        let i = self.mesh.locate(x);
-        let nodes = self.mesh.nodes();
-        let t = ((x - nodes[i]) / (nodes[i + 1] - nodes[i])).clamp(0.0, 1.0);
-        let m = self.states;
-        (0..m)
-            .map(|j| (1.0 - t) * self.values[i * m + j] + t * self.values[(i + 1) * m + j])
-            .collect()
+        self.evaluate(x).0
+    }
+
+    /// The derivatives of all states at `x`: the derivative of the
+    /// interpolant of [`Solution::at`] (one order lower).
+    pub fn slope_at(&self, x: f64) -> Vec<f64> {
+        self.evaluate(x).1
+    }
+
+    fn evaluate(&self, x: f64) -> (Vec<f64>, Vec<f64>) {
+        let (mut y, mut dy) = (vec![0.0; self.states], vec![0.0; self.states]);
+        self.interpolant.evaluate(&self.nodal(), x, &mut y, &mut dy);
+        (y, dy)
+    }
+
+    /// The nodes and values the interpolant completes.
+    pub(crate) fn nodal(&self) -> Nodal<'_> {
+        Nodal {
+            mesh: &self.mesh,
+            values: &self.values,
+            states: self.states,
+        }
     }
 
     /// A parameter by name.

@@ -131,3 +131,41 @@ impl Model for Eigenvalue {
         r[2] = ya[1] - 1.0;
     }
 }
+
+/// Nonlinear oscillator `u'' = −u³ + s(x)` on `[0, 1]` with exact solution
+/// `u = sin(ω x)` and Dirichlet data: a solution with `ω/π` half-waves,
+/// for measuring high orders above rounding on coarse meshes.
+#[derive(Clone, Copy, Debug)]
+pub struct Oscillator {
+    /// The angular frequency ω.
+    pub omega: f64,
+}
+
+impl Oscillator {
+    /// Exact `(u, u')`.
+    pub fn exact(&self, x: f64) -> [f64; 2] {
+        let (s, c) = (self.omega * x).sin_cos();
+        [s, self.omega * c]
+    }
+}
+
+impl Model for Oscillator {
+    fn states(&self) -> usize {
+        2
+    }
+    fn domain(&self) -> (f64, f64) {
+        (0.0, 1.0)
+    }
+    fn parameters(&self) -> Vec<Parameter> {
+        Vec::new()
+    }
+    fn rhs<D: Scalar>(&self, x: f64, y: &[D], _p: &[D], dy: &mut [D]) {
+        let u = (self.omega * x).sin();
+        dy[0] = y[1];
+        dy[1] = -y[0].powi(3) + u * u * u - self.omega * self.omega * u;
+    }
+    fn boundary<D: Scalar>(&self, ya: &[D], yb: &[D], _p: &[D], r: &mut [D]) {
+        r[0] = ya[0];
+        r[1] = yb[0] - self.exact(1.0)[0];
+    }
+}

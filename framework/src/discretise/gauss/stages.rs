@@ -1,0 +1,240 @@
+//! The stage equations of one interval and their solution by Newton's method.
+//!
+//! With `s` Gauss points `x_j = x_a + c_j h`, the stage slopes `K_j` solve
+//!
+//! ```text
+//! K_j = f(x_j, y_a + h Σ_l a_jl K_l, p),   j = 1 … s,
+//! ```
+//!
+//! and the interval's residual is `(y_b − y_a)/h − Σ_j b_j K_j`. The stage
+//! matrix of Newton's method is `I − h [a_jl F_j]` with `F_j = ∂f/∂y` at
+//! stage `j`; its factors also condense the stages out of the interval's
+//! Jacobian block (see [`super::assemble`]).
+
+use super::local_lu::LocalLu;
+use super::tableau::Tableau;
+use crate::model::Model;
+use crate::scalar::Scalar;
+
+/// `f` and `[∂f/∂y | ∂f/∂p]` (row-major, `m × (m + k)`) at `(x, y)`, from
+/// dual numbers (`crate::jacobian::with_rhs_derivatives`).
+pub(crate) type Derivatives<'d> = dyn FnMut(f64, &[f64], &mut [f64], &mut [f64]) + 'd;
+
+/// Newton stops when its correction is below this, relative to the slopes:
+/// the next correction (quadratic convergence) is then at rounding level.
+const STEP_TOLERANCE: f64 = 1e-10;
+/// Newton iterations allowed for one interval.
+const MAX_ITERATIONS: usize = 25;
+/// Chord steps in the caller's scalar type after the real solve: the first
+/// makes first derivatives (dual parts) exact, the second second ones.
+const DUAL_STEPS: usize = 2;
+
+/// One interval `[x_a, x_a + h]` and the tableau of its collocation points.
+#[derive(Clone, Copy)]
+pub(crate) struct Interval {
+    /// Left end.
+    pub xa: f64,
+    /// Length.
+    pub h: f64,
+    /// The collocation tableau.
+    pub tableau: &'static Tableau,
+}
+
+/// Working storage for the stage solves of intervals with `m` states.
+pub(crate) struct StageSolver {
+    m: usize,
+    /// Width `m + k` of a derivative row.
+    width: usize,
+    /// The stage slopes, stage-major (`s × m`).
+    pub slopes: Vec<f64>,
+    /// `[∂f/∂y | ∂f/∂p]` at each stage (stage-major, `s × m × width`),
+    /// at the last iterate before convergence.
+    pub derivatives: Vec<f64>,
+    /// Factors of the stage matrix at those derivatives.
+    pub lu: LocalLu,
+    state: Vec<f64>,
+    values: Vec<f64>,
+    step: Vec<f64>,
+}
+
+impl StageSolver {
+    /// Storage for `s` stages of `m` states and `k` differentiated parameters.
+    pub fn new(s: usize, m: usize, k: usize) -> Self {
+        Self {
+            m,
+            width: m + k,
+            slopes: vec![0.0; s * m],
+            derivatives: vec![0.0; s * m * (m + k)],
+            lu: LocalLu::default(),
+            state: vec![0.0; m],
+            values: vec![0.0; s * m],
+            step: vec![0.0; s * m],
+        }
+    }
+
+    /// `y_a + h Σ_l a_jl K_l` for stage `j`.
+    fn stage_state<D: Scalar>(interval: Interval, j: usize, ya: &[D], slopes: &[D], out: &mut [D]) {
+        let (s, m) = (interval.tableau.points(), ya.len());
+        out.copy_from_slice(ya);
+        for l in 0..s {
+            let a = interval.h * interval.tableau.a[j * s + l];
+            for q in 0..m {
+                out[q] += slopes[l * m + q] * a;
+            }
+        }
+    }
+
+    /// Solve the stage equations of `interval` by Newton's method from the
+    /// secant slope `(y_b − y_a)/h` (whose stage states are the linear
+    /// interpolant). On success `slopes` hold the solution and `lu`,
+    /// `derivatives` the last stage matrix.
+    ///
+    /// # Errors
+    /// `Err(())` if the stage matrix is singular, an iterate is not finite
+    /// or Newton does not converge.
+    pub fn solve(
+        &mut self,
+        interval: Interval,
+        (ya, yb): (&[f64], &[f64]),
+        derivatives: &mut Derivatives,
+    ) -> Result<(), ()> {
+        let (m, w) = (self.m, self.width);
+        let s = interval.tableau.points();
+        for (j, slope) in self.slopes.iter_mut().enumerate() {
+            *slope = (yb[j % m] - ya[j % m]) / interval.h;
+        }
+        for _ in 0..MAX_ITERATIONS {
+            for j in 0..s {
+                Self::stage_state(interval, j, ya, &self.slopes, &mut self.state);
+                let x = interval.xa + interval.tableau.c[j] * interval.h;
+                derivatives(
+                    x,
+                    &self.state,
+                    &mut self.values[j * m..(j + 1) * m],
+                    &mut self.derivatives[j * m * w..(j + 1) * m * w],
+                );
+            }
+            self.factor_stage_matrix(interval)?;
+            for ((d, k), f) in self.step.iter_mut().zip(&self.slopes).zip(&self.values) {
+                *d = f - k;
+            }
+            self.lu.solve(&mut self.step);
+            let (mut largest, mut change) = (0.0_f64, 0.0_f64);
+            for (k, d) in self.slopes.iter_mut().zip(&self.step) {
+                *k += d;
+                largest = largest.max(k.abs());
+                change = change.max(d.abs());
+            }
+            if !change.is_finite() {
+                return Err(());
+            }
+            if change <= STEP_TOLERANCE * (1.0 + largest) {
+                return Ok(());
+            }
+        }
+        Err(())
+    }
+
+    /// Factor `I − h [a_jl F_j]` from the stored derivatives.
+    fn factor_stage_matrix(&mut self, interval: Interval) -> Result<(), ()> {
+        let (m, w) = (self.m, self.width);
+        let tableau = interval.tableau;
+        let s = tableau.points();
+        let n = s * m;
+        let matrix = self.lu.matrix(n);
+        for j in 0..s {
+            for q in 0..m {
+                let row = &mut matrix[(j * m + q) * n..(j * m + q + 1) * n];
+                let fy = &self.derivatives[(j * m + q) * w..(j * m + q) * w + m];
+                for l in 0..s {
+                    let a = interval.h * tableau.a[j * s + l];
+                    for r in 0..m {
+                        row[l * m + r] = -a * fy[r];
+                    }
+                }
+                row[j * m + q] += 1.0;
+            }
+        }
+        self.lu.factor().map_err(|_| ())
+    }
+
+    /// The interval's residual `(y_b − y_a)/h − Σ_j b_j K_j` in the scalar
+    /// type `D`: the stages solved in `f64` at the real parts, then
+    /// [`DUAL_STEPS`] chord steps in `D` with the real stage matrix carry
+    /// the derivatives through the implicit stage equations. NaN rows if
+    /// the stage equations cannot be solved.
+    #[allow(clippy::too_many_arguments)]
+    pub fn residual<M: Model, D: Scalar>(
+        &mut self,
+        model: &M,
+        interval: Interval,
+        (ya, yb): (&[D], &[D]),
+        p: &[D],
+        derivatives: &mut Derivatives,
+        out: &mut [D],
+    ) {
+        let m = self.m;
+        let s = interval.tableau.points();
+        let real = |v: &[D]| -> Vec<f64> { v.iter().map(|d| d.re()).collect() };
+        if self
+            .solve(interval, (&real(ya), &real(yb)), derivatives)
+            .is_err()
+        {
+            out.iter_mut().for_each(|o| *o = D::from(f64::NAN));
+            return;
+        }
+        let mut slopes: Vec<D> = self.slopes.iter().map(|&k| D::from(k)).collect();
+        let mut state = vec![D::from(0.0); m];
+        let mut correction = vec![D::from(0.0); s * m];
+        for _ in 0..DUAL_STEPS {
+            for j in 0..s {
+                Self::stage_state(interval, j, ya, &slopes, &mut state);
+                let x = interval.xa + interval.tableau.c[j] * interval.h;
+                model.rhs(x, &state, p, &mut correction[j * m..(j + 1) * m]);
+            }
+            for (c, &k) in correction.iter_mut().zip(&slopes) {
+                *c -= k;
+            }
+            self.lu.solve(&mut correction);
+            for (k, &c) in slopes.iter_mut().zip(&correction) {
+                *k += c;
+            }
+        }
+        for q in 0..m {
+            let mut sum = D::from(0.0);
+            for j in 0..s {
+                sum += slopes[j * m + q] * interval.tableau.b[j];
+            }
+            out[q] = (yb[q] - ya[q]) / interval.h - sum;
+        }
+    }
+
+    /// The interval's Jacobian block `[∂r/∂y_a, ∂r/∂y_b, ∂r/∂p]` (row-major
+    /// `m × (2m + k)`) with the stages condensed out: `X = M⁻¹ [F_j | P_j]`
+    /// is `∂K/∂(y_a, p)` by the implicit function theorem, so
+    /// `∂r/∂y_a = −I/h − Σ b_j X_j^y`, `∂r/∂y_b = I/h`, `∂r/∂p = −Σ b_j X_j^p`.
+    /// Call after a successful [`StageSolver::solve`].
+    pub fn condensed_block(&self, interval: Interval, block: &mut [f64]) {
+        let (m, w) = (self.m, self.width);
+        let k = w - m;
+        let s = interval.tableau.points();
+        let mut x = self.derivatives.clone();
+        self.lu.solve_columns(&mut x, w);
+        let bw = 2 * m + k;
+        block.iter_mut().for_each(|v| *v = 0.0);
+        for (q, row) in block.chunks_exact_mut(bw).enumerate() {
+            for j in 0..s {
+                let b = interval.tableau.b[j];
+                let xr = &x[(j * m + q) * w..(j * m + q + 1) * w];
+                for r in 0..m {
+                    row[r] -= b * xr[r];
+                }
+                for l in 0..k {
+                    row[2 * m + l] -= b * xr[m + l];
+                }
+            }
+            row[q] -= 1.0 / interval.h;
+            row[m + q] += 1.0 / interval.h;
+        }
+    }
+}
