@@ -1,8 +1,11 @@
 //! Bratu continuation round its fold.
 //!
-//! `cargo run --release -p tabor-framework --example bratu [-- --json] [-- --intervals N]`
-//! prints the located fold; `--json` prints one JSON object with
-//! `fold_lambda`, `steps` and `seconds`.
+//! `cargo run --release -p tabor-framework --example bratu -- [--json]
+//! [--intervals N] [--scheme lobatto|gauss:M]` prints the located fold;
+//! `--json` prints one JSON object with `fold_lambda`, `exact_fold_lambda`,
+//! `steps`, `intervals` and `seconds` (in-process time), plus `scheme`.
+//! Defaults: 1000 intervals of Lobatto IIIA. A flag it does not know, or a
+//! value out of range, exits with status 2 and one line naming it.
 
 use std::time::Instant;
 
@@ -11,18 +14,71 @@ use tabor_framework::observe::OnPoint;
 use tabor_framework::prelude::*;
 use tabor_framework::testing::{Bratu, BRATU_FOLD};
 
+/// The command line.
+struct Args {
+    json: bool,
+    intervals: usize,
+    scheme: Scheme,
+}
+
+/// Exit 2 with one line about the argument the user wrote.
+fn bad_input(message: String) -> ! {
+    eprintln!("error: {message}");
+    std::process::exit(2);
+}
+
+fn parse_scheme(value: &str) -> Option<Scheme> {
+    if value == "lobatto" {
+        return Some(Scheme::Collocation);
+    }
+    let points: usize = value.strip_prefix("gauss:")?.parse().ok()?;
+    (GAUSS_POINTS.0..=GAUSS_POINTS.1)
+        .contains(&points)
+        .then_some(Scheme::Gauss { points })
+}
+
+fn parse(mut words: impl Iterator<Item = String>) -> Args {
+    let mut args = Args {
+        json: false,
+        intervals: 1000,
+        scheme: Scheme::Collocation,
+    };
+    while let Some(word) = words.next() {
+        let mut value = |flag: &str| {
+            words
+                .next()
+                .unwrap_or_else(|| bad_input(format!("{flag} needs a value")))
+        };
+        match word.as_str() {
+            "--json" => args.json = true,
+            "--intervals" => {
+                let v = value("--intervals");
+                args.intervals = v.parse().ok().filter(|&n| n >= 1).unwrap_or_else(|| {
+                    bad_input(format!("--intervals {v}: allowed are integers 1 or more"))
+                });
+            }
+            "--scheme" => {
+                let v = value("--scheme");
+                args.scheme = parse_scheme(&v).unwrap_or_else(|| {
+                    bad_input(format!(
+                        "--scheme {v}: allowed are lobatto and gauss:M with M in {} ..= {}",
+                        GAUSS_POINTS.0, GAUSS_POINTS.1
+                    ))
+                });
+            }
+            other => bad_input(format!(
+                "unknown argument {other} (allowed: --json, --intervals N, --scheme lobatto|gauss:M)"
+            )),
+        }
+    }
+    args
+}
+
 fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let json = args.iter().any(|a| a == "--json");
-    let intervals = args
-        .iter()
-        .position(|a| a == "--intervals")
-        .and_then(|i| args.get(i + 1))
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(1000);
+    let args = parse(std::env::args().skip(1));
     let started = Instant::now();
-    let mesh = Mesh::uniform(0.0, 1.0, intervals).expect("intervals must be positive");
-    let mut problem = BvpProblem::new(Bratu, Scheme::Collocation, mesh).expect("valid problem");
+    let mesh = Mesh::uniform(0.0, 1.0, args.intervals).expect("intervals are positive");
+    let mut problem = BvpProblem::new(Bratu, args.scheme, mesh).expect("valid problem");
     problem.set("lambda", 0.0).expect("lambda exists");
     let start = match problem.solve(
         &Guess::Function(&|_| vec![0.0, 0.0]),
@@ -43,8 +99,7 @@ fn main() {
         ..Default::default()
     };
     let mut observer = OnPoint(|_: &BranchPoint, s: &Solution| {
-        let mid = s.mesh.locate(0.5);
-        if s.values[mid * s.states] > 10.0 {
+        if s.at(0.5)[0] > 10.0 {
             Flow::Stop
         } else {
             Flow::Continue
@@ -62,21 +117,27 @@ fn main() {
         .specials_of(&SpecialKind::Fold)
         .next()
         .map(|f| f.parameter);
-    if json {
+    let scheme = match args.scheme {
+        Scheme::Gauss { points } => format!("gauss:{points}"),
+        _ => "lobatto".to_string(),
+    };
+    if args.json {
         println!(
             "{}",
             serde_json::json!({
                 "fold_lambda": fold,
                 "exact_fold_lambda": BRATU_FOLD,
                 "steps": branch.points.len(),
-                "intervals": intervals,
+                "intervals": args.intervals,
+                "scheme": scheme,
                 "seconds": seconds,
             })
         );
     } else {
         match fold {
             Some(f) => println!(
-                "fold at lambda = {f:.15} (exact {BRATU_FOLD}), {} steps in {seconds:.3} s",
+                "fold at lambda = {f:.15} (exact {BRATU_FOLD}), {scheme} on {} intervals, {} steps in {seconds:.4} s",
+                args.intervals,
                 branch.points.len()
             ),
             None => println!("no fold found in {} steps", branch.points.len()),

@@ -213,6 +213,8 @@ pub(crate) struct Assembly<'a, M> {
     pub scheme: Scheme,
     pub params: &'a [f64],
     pub active: &'a [usize],
+    /// The Gauss stage slopes of the last evaluation, the next one's start.
+    pub stages: gauss::StageCache,
 }
 
 impl<M: Model> Assembly<'_, M> {
@@ -245,7 +247,7 @@ impl<M: Model> Assembly<'_, M> {
                 (x, points),
                 (m, k),
                 &u[..pbase],
-                &mut derivatives,
+                (&self.stages, &mut derivatives),
                 &mut jac.blocks,
             );
             self.boundary_jacobian::<N>(u, jac);
@@ -324,8 +326,14 @@ impl<M: Model> Assembly<'_, M> {
         for (s, &idx) in self.active.iter().enumerate() {
             p[idx] = u[base + s];
         }
-        self.scheme
-            .interval_residuals(self.model, x, &u[..base], &p, &mut r[..n * m]);
+        self.scheme.interval_residuals(
+            self.model,
+            x,
+            &u[..base],
+            &p,
+            &self.stages,
+            &mut r[..n * m],
+        );
         let nb = self.model.boundary_conditions();
         self.model.boundary(
             &u[..m],

@@ -54,7 +54,7 @@ pub mod prelude {
         fold, fold_curve, Bounds, Branch, BranchPoint, ContinuationOptions, Direction, Location,
         Natural, Palc, SpecialKind, SpecialPoint, StepControl, StopReason,
     };
-    pub use crate::discretise::Scheme;
+    pub use crate::discretise::{Scheme, GAUSS_POINTS};
     pub use crate::error::{NewtonError, SetupError, SolveError};
     pub use crate::mesh::Mesh;
     pub use crate::model::{Model, Parameter};

@@ -191,6 +191,7 @@ impl Scheme {
         x: &[f64],
         values: &[D],
         p: &[D],
+        stages: &gauss::StageCache,
         out: &mut [D],
     ) {
         let m = model.states();
@@ -219,7 +220,7 @@ impl Scheme {
             Self::Gauss { points } => {
                 let real: Vec<f64> = p.iter().map(|v| v.re()).collect();
                 with_rhs_derivatives(model, &real, (&[], &[]), |derivatives| {
-                    gauss::residuals(model, (x, points), (values, p), derivatives, out)
+                    gauss::residuals(model, (x, points), (values, p), (stages, derivatives), out)
                 });
             }
         }

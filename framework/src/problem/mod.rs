@@ -228,6 +228,7 @@ impl<M: Model> BvpProblem<M> {
                 scheme: self.scheme,
                 params: &self.values,
                 active,
+                stages: Default::default(),
             },
         }
     }

@@ -5,7 +5,7 @@
 use crate::scalar::Scalar;
 
 /// The factors `P A = L U` of a square matrix, in place.
-#[derive(Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub(crate) struct LocalLu {
     n: usize,
     lu: Vec<f64>,

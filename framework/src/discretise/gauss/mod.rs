@@ -26,7 +26,7 @@ mod local_lu;
 mod stages;
 mod tableau;
 
-pub(crate) use assemble::{jacobian_blocks, residuals, slopes};
+pub(crate) use assemble::{jacobian_blocks, residuals, slopes, StageCache};
 pub(crate) use stages::Derivatives;
 pub use tableau::POINTS;
 pub(crate) use tableau::{gauss_legendre, Tableau};

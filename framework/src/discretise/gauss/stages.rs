@@ -23,11 +23,36 @@ pub(crate) type Derivatives<'d> = dyn FnMut(f64, &[f64], &mut [f64], &mut [f64])
 /// Newton stops when its correction is below this, relative to the slopes:
 /// the next correction (quadratic convergence) is then at rounding level.
 const STEP_TOLERANCE: f64 = 1e-10;
+/// The chord iteration converges linearly: it stops at this correction.
+const CHORD_TOLERANCE: f64 = 1e-14;
+/// Chord iterations before falling back to Newton's method.
+const CHORD_ITERATIONS: usize = 8;
 /// Newton iterations allowed for one interval.
 const MAX_ITERATIONS: usize = 25;
 /// Chord steps in the caller's scalar type after the real solve: the first
 /// makes first derivatives (dual parts) exact, the second second ones.
 const DUAL_STEPS: usize = 2;
+
+/// Where a stage solve starts: earlier slopes and, if known, the factors
+/// of the stage matrix there.
+#[derive(Clone, Copy)]
+pub(crate) struct Start<'a> {
+    /// The slopes (`s × m`).
+    pub slopes: &'a [f64],
+    /// The factored stage matrix.
+    pub lu: Option<&'a LocalLu>,
+}
+
+/// How the stage equations of an interval were solved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Solved {
+    /// By chord iterations with the given factors (still valid).
+    Chord,
+    /// By Newton's method (`StageSolver::lu` holds new factors).
+    Newton,
+    /// Not at all.
+    Failed,
+}
 
 /// One interval `[x_a, x_a + h]` and the tableau of its collocation points.
 #[derive(Clone, Copy)]
@@ -84,10 +109,11 @@ impl StageSolver {
         }
     }
 
-    /// Solve the stage equations of `interval` by Newton's method from the
-    /// secant slope `(y_b − y_a)/h` (whose stage states are the linear
-    /// interpolant). On success `slopes` hold the solution and `lu`,
-    /// `derivatives` the last stage matrix.
+    /// Solve the stage equations of `interval` by Newton's method from
+    /// `start` (the slopes of a previous solve, usually one global Newton
+    /// step away) or else from the secant slope `(y_b − y_a)/h` (whose stage
+    /// states are the linear interpolant). On success `slopes` hold the
+    /// solution and `lu`, `derivatives` the last stage matrix.
     ///
     /// # Errors
     /// `Err(())` if the stage matrix is singular, an iterate is not finite
@@ -96,12 +122,18 @@ impl StageSolver {
         &mut self,
         interval: Interval,
         (ya, yb): (&[f64], &[f64]),
+        start: Option<&[f64]>,
         derivatives: &mut Derivatives,
     ) -> Result<(), ()> {
         let (m, w) = (self.m, self.width);
         let s = interval.tableau.points();
-        for (j, slope) in self.slopes.iter_mut().enumerate() {
-            *slope = (yb[j % m] - ya[j % m]) / interval.h;
+        match start {
+            Some(start) => self.slopes.copy_from_slice(start),
+            None => {
+                for (j, slope) in self.slopes.iter_mut().enumerate() {
+                    *slope = (yb[j % m] - ya[j % m]) / interval.h;
+                }
+            }
         }
         for _ in 0..MAX_ITERATIONS {
             for j in 0..s {
@@ -135,6 +167,50 @@ impl StageSolver {
         Err(())
     }
 
+    /// Chord iterations from `slopes` with the factors `lu` of an earlier
+    /// stage matrix (of the last Jacobian, one global step away): `s`
+    /// evaluations of `f` and one triangular solve per iteration, no
+    /// derivatives and no factorisation. Converges linearly, so it stops
+    /// only when the correction is at rounding level.
+    ///
+    /// # Errors
+    /// `Err(())` if it has not converged in [`CHORD_ITERATIONS`] (the caller
+    /// then falls back to Newton's method).
+    pub fn chord<M: Model>(
+        &mut self,
+        model: &M,
+        interval: Interval,
+        (ya, p): (&[f64], &[f64]),
+        lu: &LocalLu,
+    ) -> Result<(), ()> {
+        let m = self.m;
+        let s = interval.tableau.points();
+        for _ in 0..CHORD_ITERATIONS {
+            for j in 0..s {
+                Self::stage_state(interval, j, ya, &self.slopes, &mut self.state);
+                let x = interval.xa + interval.tableau.c[j] * interval.h;
+                model.rhs(x, &self.state, p, &mut self.values[j * m..(j + 1) * m]);
+            }
+            for ((d, k), f) in self.step.iter_mut().zip(&self.slopes).zip(&self.values) {
+                *d = f - k;
+            }
+            lu.solve(&mut self.step);
+            let (mut largest, mut change) = (0.0_f64, 0.0_f64);
+            for (k, d) in self.slopes.iter_mut().zip(&self.step) {
+                *k += d;
+                largest = largest.max(k.abs());
+                change = change.max(d.abs());
+            }
+            if !change.is_finite() {
+                return Err(());
+            }
+            if change <= CHORD_TOLERANCE * (1.0 + largest) {
+                return Ok(());
+            }
+        }
+        Err(())
+    }
+
     /// Factor `I − h [a_jl F_j]` from the stored derivatives.
     fn factor_stage_matrix(&mut self, interval: Interval) -> Result<(), ()> {
         let (m, w) = (self.m, self.width);
@@ -161,8 +237,9 @@ impl StageSolver {
     /// The interval's residual `(y_b − y_a)/h − Σ_j b_j K_j` in the scalar
     /// type `D`: the stages solved in `f64` at the real parts, then
     /// [`DUAL_STEPS`] chord steps in `D` with the real stage matrix carry
-    /// the derivatives through the implicit stage equations. NaN rows if
-    /// the stage equations cannot be solved.
+    /// the derivatives through the implicit stage equations (for `f64`,
+    /// whose solve is already converged, there is nothing to carry). NaN
+    /// rows if the stage equations cannot be solved.
     #[allow(clippy::too_many_arguments)]
     pub fn residual<M: Model, D: Scalar>(
         &mut self,
@@ -170,23 +247,45 @@ impl StageSolver {
         interval: Interval,
         (ya, yb): (&[D], &[D]),
         p: &[D],
-        derivatives: &mut Derivatives,
+        (start, derivatives): (Option<Start>, &mut Derivatives),
         out: &mut [D],
-    ) {
+    ) -> Solved {
         let m = self.m;
         let s = interval.tableau.points();
         let real = |v: &[D]| -> Vec<f64> { v.iter().map(|d| d.re()).collect() };
-        if self
-            .solve(interval, (&real(ya), &real(yb)), derivatives)
-            .is_err()
-        {
+        let (ya_real, yb_real) = (real(ya), real(yb));
+        // Every scalar type but `f64` itself is wider than 8 bytes; only
+        // `f64` may take the chord, whose matrix is not the exact one the
+        // dual parts need.
+        let is_real = std::mem::size_of::<D>() == 8;
+        let mut solved = Solved::Chord;
+        let chord = match start {
+            Some(Start {
+                slopes,
+                lu: Some(lu),
+            }) if is_real => {
+                self.slopes.copy_from_slice(slopes);
+                self.chord(model, interval, (&ya_real, &real(p)), lu)
+                    .is_ok()
+            }
+            _ => false,
+        };
+        if !chord {
+            let slopes = start.map(|s| s.slopes);
+            solved = match self.solve(interval, (&ya_real, &yb_real), slopes, derivatives) {
+                Ok(()) => Solved::Newton,
+                Err(()) => Solved::Failed,
+            };
+        }
+        if solved == Solved::Failed {
             out.iter_mut().for_each(|o| *o = D::from(f64::NAN));
-            return;
+            return solved;
         }
         let mut slopes: Vec<D> = self.slopes.iter().map(|&k| D::from(k)).collect();
         let mut state = vec![D::from(0.0); m];
         let mut correction = vec![D::from(0.0); s * m];
-        for _ in 0..DUAL_STEPS {
+        let steps = if is_real { 0 } else { DUAL_STEPS };
+        for _ in 0..steps {
             for j in 0..s {
                 Self::stage_state(interval, j, ya, &slopes, &mut state);
                 let x = interval.xa + interval.tableau.c[j] * interval.h;
@@ -207,6 +306,7 @@ impl StageSolver {
             }
             out[q] = (yb[q] - ya[q]) / interval.h - sum;
         }
+        solved
     }
 
     /// The interval's Jacobian block `[∂r/∂y_a, ∂r/∂y_b, ∂r/∂p]` (row-major
