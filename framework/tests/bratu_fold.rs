@@ -146,3 +146,22 @@ fn an_observer_can_decline_a_fold_location() {
     let fold = branch.specials_of(&SpecialKind::Fold).next().unwrap();
     assert!(matches!(fold.location, Location::Bracketed { .. }));
 }
+
+/// Gauss with 4 points (AUTO's NCOL = 4) locates the fold against the
+/// closed form to 1e-9 relative on 14 intervals, and the fold error falls
+/// at the nodal order 8 from 7 to 14 intervals (the fold is a nodal
+/// functional of the discrete problem).
+#[test]
+fn gauss_fold_against_the_closed_form() {
+    let (coarse, _, _) = located_fold(Scheme::Gauss { points: 4 }, 7);
+    let (fine, _, _) = located_fold(Scheme::Gauss { points: 4 }, 14);
+    let (e1, e2) = ((coarse - BRATU_FOLD).abs(), (fine - BRATU_FOLD).abs());
+    eprintln!("gauss:4 fold errors {e1:.2e} (7 intervals), {e2:.2e} (14)");
+    assert!(
+        e2 / BRATU_FOLD < FOLD_RTOL,
+        "fold {fine} rel {:e}",
+        e2 / BRATU_FOLD
+    );
+    let order = (e1 / e2).log2();
+    assert!((order - 8.0).abs() < 0.5, "fold order {order}");
+}

@@ -5,7 +5,7 @@
 //! side that is only C² (docs/notes.md has the tables).
 
 use tabor_framework::prelude::*;
-use tabor_framework::testing::manufactured::{Oscillator, PolarNonlinear};
+use tabor_framework::testing::manufactured::Oscillator;
 use tabor_framework::Scalar;
 
 /// Newton to rounding, so that the discretisation error is what is measured.
