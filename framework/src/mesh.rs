@@ -139,6 +139,31 @@ impl Mesh {
         Self { nodes }
     }
 
+    /// A mesh of `intervals` intervals on the same domain that
+    /// equidistributes the piecewise-constant `density` (one positive value
+    /// per interval of `self`): each new interval holds the same share of
+    /// `∫ρ dx`, so that new intervals are short where `ρ` is large.
+    pub fn equidistributed(&self, density: &[f64], intervals: usize) -> Self {
+        let x = &self.nodes;
+        let n = self.intervals();
+        let mut cumulative = vec![0.0; n + 1];
+        for i in 0..n {
+            cumulative[i + 1] = cumulative[i] + density[i] * (x[i + 1] - x[i]);
+        }
+        let total = cumulative[n];
+        let mut nodes = Vec::with_capacity(intervals + 1);
+        nodes.push(x[0]);
+        for k in 1..intervals {
+            let target = total * k as f64 / intervals as f64;
+            let i = cumulative.partition_point(|&c| c < target).clamp(1, n) - 1;
+            let t = (target - cumulative[i]) / (cumulative[i + 1] - cumulative[i]);
+            nodes.push(x[i] + t.clamp(0.0, 1.0) * (x[i + 1] - x[i]));
+        }
+        nodes.push(x[n]);
+        nodes.dedup();
+        Self { nodes }
+    }
+
     /// Every interval halved: the second mesh of a two-mesh error estimate.
     pub fn halved(&self) -> Self {
         self.split(&vec![2; self.intervals()])

@@ -11,6 +11,7 @@
 use crate::error::{ColumnLocation, LinearSolveError, NonFiniteResidual, RowLocation};
 use crate::jacobian::Jacobian;
 use crate::linalg::LinearSolver;
+use crate::mesh::Mesh;
 use crate::newton::NonlinearSystem;
 
 /// `F(u) = 0` (one row short) bordered by `c·(u − anchor) = ds`.
@@ -62,6 +63,28 @@ impl<S: NonlinearSystem> NonlinearSystem for Arclength<'_, S> {
     fn non_finite_residual(&self, u: &[f64], r: &[f64]) -> NonFiniteResidual {
         self.inner.non_finite_residual(u, r)
     }
+}
+
+/// Weights of the arclength norm for `m` states on `mesh` and `k` active
+/// parameters: the nodal values share `theta` as the trapezoidal rule of
+/// the mean square `∫ |y|² dx / (m (b − a))` does (node `i` weighs
+/// `(h_{i−1} + h_i) / 2`), the parameters share `1 − theta` equally. The
+/// norm is then that of the functions, not of the node values: clustering
+/// nodes (a graded or adapted mesh) does not make the region they cover
+/// weigh more, as AUTO-07p's integral norm.
+pub(crate) fn weights(mesh: &Mesh, m: usize, k: usize, theta: f64) -> Vec<f64> {
+    let x = mesh.nodes();
+    let (a, b) = mesh.domain();
+    let scale = theta / (m as f64 * (b - a));
+    let last = x.len() - 1;
+    let mut w = Vec::with_capacity(x.len() * m + k);
+    for i in 0..=last {
+        let left = if i > 0 { x[i] - x[i - 1] } else { 0.0 };
+        let right = if i < last { x[i + 1] - x[i] } else { 0.0 };
+        w.extend(std::iter::repeat_n(0.5 * (left + right) * scale, m));
+    }
+    w.extend(std::iter::repeat_n((1.0 - theta) / k as f64, k));
+    w
 }
 
 /// Weighted inner product `Σ w_j a_j b_j`.

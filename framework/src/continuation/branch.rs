@@ -3,7 +3,7 @@
 use std::io::Write;
 
 use super::fold::LocatedFold;
-use crate::error::{LinearSolveError, NewtonError, SetupError, SolveError};
+use crate::error::{LinearSolveError, NewtonError, NonFiniteEstimate, SetupError, SolveError};
 
 /// One accepted point of a branch.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
@@ -22,6 +22,12 @@ pub struct BranchPoint {
     pub newton_iterations: usize,
     /// Stability, if the start's was given (flips at each fold).
     pub stable: Option<bool>,
+    /// Intervals of the mesh the point was computed on.
+    pub intervals: usize,
+    /// Largest per-interval residual estimate of the point (at most
+    /// [`MeshAdaptation::tolerance`](super::MeshAdaptation::tolerance));
+    /// `None` when mesh adaptation is off.
+    pub estimate: Option<f64>,
 }
 
 /// What kind of special point.
@@ -135,7 +141,9 @@ impl Branch {
         let mut cols = vec![self.parameter_name.clone()];
         cols.extend(self.free_names.iter().cloned());
         cols.extend(self.output_names.iter().cloned());
-        cols.extend(["ds", "newton_iterations", "stable"].map(String::from));
+        cols.extend(
+            ["ds", "newton_iterations", "stable", "intervals", "estimate"].map(String::from),
+        );
         cols.join(",")
     }
 
@@ -151,6 +159,8 @@ impl Branch {
             Some(false) => "0".into(),
             None => String::new(),
         });
+        cols.push(point.intervals.to_string());
+        cols.push(point.estimate.map_or(String::new(), |e| format!("{e:.3e}")));
         cols.join(",")
     }
 
@@ -184,6 +194,43 @@ pub enum ContinuationFailure {
     /// typically at a fold (which only pseudo-arclength continuation passes).
     #[error("Newton failed at the smallest parameter step (a fold is likely near): {0}")]
     NaturalStep(SolveError),
+    /// Mesh adaptation needs more intervals than allowed: the branch has
+    /// outgrown what the tolerance can afford.
+    #[error("the residual estimate {estimate:.3e} (near x = {x}) is above the mesh tolerance {tolerance:.3e}, and meeting it needs {needed} intervals, more than mesh.max_intervals = {max_intervals}")]
+    MeshLimit {
+        /// The largest estimate.
+        estimate: f64,
+        /// The left end of its interval.
+        x: f64,
+        /// `mesh.tolerance`.
+        tolerance: f64,
+        /// Intervals the next mesh needs.
+        needed: usize,
+        /// `mesh.max_intervals`.
+        max_intervals: usize,
+    },
+    /// Refining the mesh raised the residual estimate: it has reached its
+    /// floor, the noise of the corrector's converged solution divided by
+    /// ever shorter intervals.
+    #[error("the residual estimate rose from {before:.3e} to {after:.3e} (near x = {x}) when the mesh was refined: it is at its floor, set by newton.relative_tolerance = {newton_tolerance:.1e}, above mesh.tolerance = {tolerance:.1e}; raise mesh.tolerance or lower newton.relative_tolerance")]
+    EstimateFloor {
+        /// The largest estimate before the last refinement.
+        before: f64,
+        /// The largest estimate after it.
+        after: f64,
+        /// The left end of its interval.
+        x: f64,
+        /// `mesh.tolerance`.
+        tolerance: f64,
+        /// `newton.relative_tolerance`.
+        newton_tolerance: f64,
+    },
+    /// A residual estimate is not finite, so the mesh cannot adapt to it.
+    #[error(transparent)]
+    Estimate(NonFiniteEstimate),
+    /// Moving a point onto an adapted mesh failed.
+    #[error("moving the point onto the adapted mesh failed: {0}")]
+    Remesh(NewtonError),
 }
 
 /// A continuation run that failed: the branch so far and the diagnosis.

@@ -32,6 +32,8 @@ pub fn run<M: Model + Clone, O: Observer>(
         ds: 0.0,
     };
     let mut extended = extended_problem(problem, fold_parameter).map_err(setup)?;
+    // The fold may have been located on a mesh adapted along its branch.
+    extended.mesh = fold.extended.mesh.clone();
     extended.set_values(&fold.extended.params);
     let mut branch = Palc.run(&extended, &fold.extended, second, options, observer)?;
     for special in &mut branch.specials {

@@ -2,6 +2,7 @@
 //! ([`Natural`]) continuation, fold detection and location
 //! ([`fold`]), and two-parameter fold continuation ([`fold_curve`]).
 
+mod adapt;
 mod arclength;
 mod branch;
 mod extremum;
@@ -17,5 +18,5 @@ pub use branch::{
     SpecialPoint, StopReason,
 };
 pub use natural::Natural;
-pub use options::{Bounds, ContinuationOptions, Direction, Folds, StepControl};
+pub use options::{Bounds, ContinuationOptions, Direction, Folds, MeshAdaptation, StepControl};
 pub use palc::Palc;

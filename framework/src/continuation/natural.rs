@@ -67,6 +67,8 @@ impl Natural {
                 ds,
                 newton_iterations: s.newton_iterations,
                 stable: options.start_stable,
+                intervals: s.mesh.intervals(),
+                estimate: None,
             }
         };
         let point = point_of(&current, 0.0);

@@ -88,6 +88,48 @@ impl Default for Bounds {
     }
 }
 
+/// Mesh adaptation along a branch: at every accepted point the
+/// per-interval residual estimate of the solution
+/// ([`crate::discretise::residual_estimate`]) is checked against
+/// `tolerance`; where it is exceeded, the mesh is re-distributed
+/// (equidistributing the estimate, AUTO-07p style) and, if the same number
+/// of intervals cannot meet the tolerance, refined, and the step is retried
+/// on the new mesh (see `continuation::adapt`). A fold is then always
+/// located on a mesh that resolves both ends of its bracketing step.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct MeshAdaptation {
+    /// Whether the mesh adapts. Off, the mesh of the problem is kept and
+    /// no estimate is computed (each point then reports none).
+    pub enabled: bool,
+    /// Largest per-interval residual estimate accepted (> 0): the RMS of
+    /// `(S' − f)/(1 + |f|)` of the scheme's interpolant `S`.
+    pub tolerance: f64,
+    /// Largest number of intervals (≥ 1); a branch that needs more ends
+    /// with [`ContinuationFailure::MeshLimit`](super::ContinuationFailure::MeshLimit).
+    pub max_intervals: usize,
+}
+
+impl Default for MeshAdaptation {
+    fn default() -> Self {
+        Self {
+            enabled: true,
+            tolerance: 1e-6,
+            max_intervals: 20_000,
+        }
+    }
+}
+
+impl MeshAdaptation {
+    /// Adaptation switched off: the problem's mesh is kept along the branch.
+    pub fn off() -> Self {
+        Self {
+            enabled: false,
+            ..Self::default()
+        }
+    }
+}
+
 /// Options of [`crate::continuation::Palc`] and [`crate::continuation::Natural`].
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
@@ -121,6 +163,8 @@ pub struct ContinuationOptions {
     pub theta: f64,
     /// Stability of the starting point if known; it flips at every fold.
     pub start_stable: Option<bool>,
+    /// Mesh adaptation along the branch (on by default).
+    pub mesh: MeshAdaptation,
 }
 
 impl Default for ContinuationOptions {
@@ -144,6 +188,7 @@ impl Default for ContinuationOptions {
             direction: Direction::Increasing,
             theta: 0.5,
             start_stable: None,
+            mesh: MeshAdaptation::default(),
         }
     }
 }
@@ -163,7 +208,8 @@ impl ContinuationOptions {
     /// A [`SetupError`] naming the field, its value and the range.
     pub fn validate(&self) -> Result<(), SetupError> {
         let s = &self.step;
-        let checks: [(&str, f64, bool, &str); 7] = [
+        let a = &self.mesh;
+        let checks: [(&str, f64, bool, &str); 9] = [
             ("step.initial", s.initial, s.initial > 0.0, "(0, inf)"),
             (
                 "step.min",
@@ -194,6 +240,18 @@ impl ContinuationOptions {
                 "max_steps",
                 self.max_steps as f64,
                 self.max_steps >= 1,
+                "[1, inf)",
+            ),
+            (
+                "mesh.tolerance",
+                a.tolerance,
+                a.tolerance > 0.0,
+                "(0, inf)",
+            ),
+            (
+                "mesh.max_intervals",
+                a.max_intervals as f64,
+                a.max_intervals >= 1,
                 "[1, inf)",
             ),
         ];

@@ -2,7 +2,8 @@
 //! step control by Newton effort and tangent angle, branch-switch guards,
 //! fold detection and location, and located output extrema.
 
-use super::arclength::{dot, factored_tangent, tangent, Arclength};
+use super::adapt::worst;
+use super::arclength::{dot, factored_tangent, tangent, weights, Arclength};
 use super::branch::{
     Branch, BranchPoint, ContinuationError, ContinuationFailure, SpecialKind, StopReason,
 };
@@ -15,6 +16,10 @@ use crate::model::Model;
 use crate::newton;
 use crate::observe::{Flow, Observer};
 use crate::problem::{BvpProblem, Solution};
+
+/// Re-meshings of one step before it is halved instead: a step whose end
+/// keeps outgrowing a mesh adapted to both its ends is too long.
+const MAX_REMESHES_PER_STEP: usize = 2;
 
 /// Pseudo-arclength continuation; all settings live in [`ContinuationOptions`].
 #[derive(Clone, Copy, Debug, Default)]
@@ -76,17 +81,8 @@ impl Palc {
         };
         run.active = problem.free_parameters().to_vec();
         run.active.push(run.lambda);
-        let n_nodal = start.values.len();
-        let k = run.active.len();
-        run.weights = (0..n_nodal + k)
-            .map(|j| {
-                if j < n_nodal {
-                    options.theta / n_nodal as f64
-                } else {
-                    (1.0 - options.theta) / k as f64
-                }
-            })
-            .collect();
+        let m = problem.model().states();
+        run.weights = weights(&problem.mesh, m, run.active.len(), options.theta);
         let result = self.follow(&mut run, start, observer);
         observer.on_finish(&run.branch);
         match result {
@@ -102,24 +98,42 @@ impl Palc {
         observer: &mut O,
     ) -> Result<(), (ContinuationFailure, f64)> {
         let options = run.options;
-        let problem = run.problem.clone();
         let active = run.active.clone();
-        let system = problem.discretised(&active);
+        let adapt = options.mesh.enabled;
         let mut solver = LinearSolver::new(options.newton.linear_algebra);
-        let mut u = problem.unknowns(&start.values, &active);
-        let n = u.len();
+        let mut u = run.problem.unknowns(&start.values, &active);
         let sign = if options.direction == Direction::Increasing {
             1.0
         } else {
             -1.0
         };
-        let mut e_lambda = vec![0.0; n];
-        e_lambda[n - 1] = sign;
+        let mut e_lambda = vec![0.0; u.len()];
+        e_lambda[u.len() - 1] = sign;
+        let system = run.problem.discretised(&active);
         let mut tau = tangent(&system, &u, &e_lambda, &run.weights, &mut solver)
             .map_err(|e| (ContinuationFailure::NoTangent(e), 0.0))?;
+        let fail = |e: ContinuationFailure| (e, 0.0);
+        // The estimate at `u` on the current mesh (adaptation on).
+        let mut estimate = Vec::new();
+        if adapt {
+            estimate = run.estimate(&u).map_err(fail)?;
+            if worst(&estimate).1 > options.mesh.tolerance {
+                let moved = run
+                    .remeshed(&u, &tau, &[&estimate], &mut solver)
+                    .map_err(fail)?;
+                (u, tau, estimate) = (moved.u, moved.tau, moved.estimate);
+            }
+        }
+        let worst_of = |e: &[f64]| adapt.then(|| worst(e).1);
         let mut ds = options.step.initial;
         let mut stable = options.start_stable;
-        let (first, solution) = run.point(&u, &tau, 0.0, start.newton_iterations, stable);
+        let (first, solution) = run.point(
+            (&u, &tau),
+            0.0,
+            start.newton_iterations,
+            stable,
+            worst_of(&estimate),
+        );
         let mut slopes = run.output_slopes(&u, &tau);
         let flow = observer.on_point(&first, &solution);
         run.branch.points.push(first);
@@ -128,7 +142,9 @@ impl Palc {
             return Ok(());
         }
         let mut direction: Vec<f64> = tau.iter().zip(&run.weights).map(|(t, w)| t * w).collect();
+        let mut remeshes = 0;
         while run.branch.points.len() <= options.max_steps {
+            let system = run.problem.discretised(&active);
             let predicted: Vec<f64> = u.iter().zip(&tau).map(|(x, t)| x + ds * t).collect();
             let corrector = Arclength {
                 inner: &system,
@@ -156,30 +172,51 @@ impl Palc {
                 Err(e) => return Err((ContinuationFailure::NoTangent(e), ds)),
             };
             let cos = dot(&run.weights, &tau_new, &tau).clamp(-1.0, 1.0);
-            let (point, solution) = run.point(&u_new, &tau_new, ds, iterations, stable);
+            let estimate_new = if adapt {
+                run.estimate(&u_new).map_err(|e| (e, ds))?
+            } else {
+                Vec::new()
+            };
+            let (point, solution) = run.point(
+                (&u_new, &tau_new),
+                ds,
+                iterations,
+                stable,
+                worst_of(&estimate_new),
+            );
             let last = run
                 .branch
                 .points
                 .last()
                 .map(|p| p.outputs.clone())
                 .unwrap_or_default();
-            let jump = point
-                .outputs
-                .iter()
-                .zip(&last)
-                .zip(&run.branch.output_names)
-                .filter(|(_, name)| {
-                    options.step.guarded_outputs.is_empty()
-                        || options.step.guarded_outputs.contains(name)
-                })
-                .any(|((a, b), _)| {
-                    (a - b).abs() > options.step.max_output_change * b.abs().max(1.0)
-                });
-            if (cos.acos() > options.step.max_angle || jump) && ds > options.step.min * 2.0 {
+            if run.rejected(&point, &last, cos, ds) {
                 ds *= 0.5;
                 continue;
             }
+            if adapt && worst(&estimate_new).1 > options.mesh.tolerance {
+                // Retry the step from its start moved onto a mesh that
+                // resolves both its ends; halve it if that keeps failing.
+                remeshes += 1;
+                if remeshes > MAX_REMESHES_PER_STEP {
+                    ds *= 0.5;
+                    if ds < options.step.min {
+                        let intervals = run.problem.mesh.intervals();
+                        return Err((run.mesh_limit(&[&estimate_new], intervals), ds));
+                    }
+                    continue;
+                }
+                let moved = run
+                    .remeshed(&u, &tau, &[&estimate, &estimate_new], &mut solver)
+                    .map_err(|e| (e, ds))?;
+                (u, tau, estimate) = (moved.u, moved.tau, moved.estimate);
+                slopes = run.output_slopes(&u, &tau);
+                direction = tau.iter().zip(&run.weights).map(|(t, w)| t * w).collect();
+                continue;
+            }
+            remeshes = 0;
             let index = run.branch.points.len();
+            let n = u.len();
             if tau_new[n - 1].signum() != tau[n - 1].signum() && options.folds != Folds::Ignore {
                 let wanted = observer.wants_location(&SpecialKind::Fold, [&last, &point.outputs]);
                 let special =
@@ -217,6 +254,7 @@ impl Palc {
             run.branch.points.push(point);
             u = u_new;
             tau = tau_new;
+            estimate = estimate_new;
             slopes = new_slopes;
             direction = tau.iter().zip(&run.weights).map(|(t, w)| t * w).collect();
             if flow == Flow::Stop {

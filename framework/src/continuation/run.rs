@@ -39,13 +39,16 @@ impl<M: Model + Clone> Run<'_, M> {
         }
     }
 
+    /// The branch point at `u` (tangent `tau`, reached by a step `ds` in
+    /// `iterations`) with its solution; `estimate` is its worst residual
+    /// estimate, if computed.
     pub(super) fn point(
         &self,
-        u: &[f64],
-        tau: &[f64],
+        (u, tau): (&[f64], &[f64]),
         ds: f64,
         iterations: usize,
         stable: Option<bool>,
+        estimate: Option<f64>,
     ) -> (BranchPoint, Solution) {
         let solution = self.problem.solution_from(u, &self.active);
         let k = self.active.len();
@@ -58,6 +61,8 @@ impl<M: Model + Clone> Run<'_, M> {
             ds,
             newton_iterations: iterations,
             stable,
+            intervals: self.problem.mesh.intervals(),
+            estimate,
         };
         (point, solution)
     }
@@ -195,6 +200,23 @@ impl<M: Model + Clone> Run<'_, M> {
                 }
             }
         }
+    }
+
+    /// Whether a step to `point` turns too far (`cos` of the angle between
+    /// the tangents) or jumps in a guarded output from `last`, while the
+    /// step `ds` can still be halved.
+    pub(super) fn rejected(&self, point: &BranchPoint, last: &[f64], cos: f64, ds: f64) -> bool {
+        let step = &self.options.step;
+        let jump = point
+            .outputs
+            .iter()
+            .zip(last)
+            .zip(&self.branch.output_names)
+            .filter(|(_, name)| {
+                step.guarded_outputs.is_empty() || step.guarded_outputs.contains(name)
+            })
+            .any(|((a, b), _)| (a - b).abs() > step.max_output_change * b.abs().max(1.0));
+        (cos.acos() > step.max_angle || jump) && ds > step.min * 2.0
     }
 
     pub(super) fn stop_reason(&self, point: &BranchPoint) -> Option<StopReason> {
