@@ -52,7 +52,7 @@ pub use scalar::Scalar;
 pub mod prelude {
     pub use crate::continuation::{
         fold, fold_curve, Bounds, Branch, BranchPoint, ContinuationOptions, Direction, Location,
-        Natural, Palc, SpecialKind, SpecialPoint, StepControl, StopReason,
+        MeshAdaptation, Natural, Palc, SpecialKind, SpecialPoint, StepControl, StopReason,
     };
     pub use crate::discretise::Scheme;
     pub use crate::error::{NewtonError, SetupError, SolveError};

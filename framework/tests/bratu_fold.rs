@@ -9,7 +9,9 @@ use tabor_framework::testing::{at_zero, Bratu, BRATU_FOLD};
 
 const FOLD_RTOL: f64 = 1e-9; // issue target
 
-fn located_fold(scheme: Scheme, intervals: usize) -> (f64, Branch, f64) {
+/// The fold on `intervals` intervals; `fixed`: on that mesh throughout (a
+/// two-mesh estimate needs the meshes it names), otherwise adapted.
+fn located_fold(scheme: Scheme, intervals: usize, fixed: bool) -> (f64, Branch, f64) {
     let (problem, start) = at_zero(Bratu, scheme, intervals, "lambda").unwrap();
     let options = ContinuationOptions {
         step: tabor_framework::continuation::StepControl {
@@ -18,6 +20,11 @@ fn located_fold(scheme: Scheme, intervals: usize) -> (f64, Branch, f64) {
             ..Default::default()
         },
         start_stable: Some(true),
+        mesh: if fixed {
+            MeshAdaptation::off()
+        } else {
+            MeshAdaptation::default()
+        },
         ..Default::default()
     };
     let mut u_mid_max = 0.0_f64;
@@ -46,7 +53,7 @@ fn located_fold(scheme: Scheme, intervals: usize) -> (f64, Branch, f64) {
 
 #[test]
 fn collocation_fold_and_upper_branch() {
-    let (fold, branch, u_mid) = located_fold(Scheme::Collocation, 400);
+    let (fold, branch, u_mid) = located_fold(Scheme::Collocation, 400, false);
     let rel = (fold - BRATU_FOLD).abs() / BRATU_FOLD;
     eprintln!(
         "collocation fold {fold:.15} rel {rel:.2e}, {} steps",
@@ -67,7 +74,7 @@ fn collocation_fold_and_upper_branch() {
     let mut lines = text.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "lambda,slope_a,mean,ds,newton_iterations,stable"
+        "lambda,slope_a,mean,ds,newton_iterations,stable,intervals,estimate"
     );
     assert_eq!(lines.count(), branch.points.len());
 }
@@ -76,8 +83,8 @@ fn collocation_fold_and_upper_branch() {
 fn finite_difference_fold_with_richardson_estimate() {
     // Box scheme: λ*(h) = λ* + C h² + O(h⁴). Two meshes give the error
     // estimate (λ_h − λ_{h/2})/3 and the extrapolated value.
-    let (f1, _, _) = located_fold(Scheme::FiniteDifference, 1000);
-    let (f2, _, _) = located_fold(Scheme::FiniteDifference, 2000);
+    let (f1, _, _) = located_fold(Scheme::FiniteDifference, 1000, true);
+    let (f2, _, _) = located_fold(Scheme::FiniteDifference, 2000, true);
     let estimate = (f2 - f1) / 3.0;
     let extrapolated = f2 + estimate;
     let rel = (extrapolated - BRATU_FOLD).abs() / BRATU_FOLD;

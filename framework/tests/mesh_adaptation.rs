@@ -13,7 +13,10 @@ fn branch(mesh: Mesh, adaptation: MeshAdaptation) -> Result<Branch, Continuation
     let mut problem = BvpProblem::new(BallBratu, Scheme::Collocation, mesh).unwrap();
     problem.set("lambda", 0.0).unwrap();
     let start = problem
-        .solve(&Guess::Function(&|_| vec![0.0, 0.0]), &NewtonOptions::default())
+        .solve(
+            &Guess::Function(&|_| vec![0.0, 0.0]),
+            &NewtonOptions::default(),
+        )
         .unwrap();
     let options = ContinuationOptions {
         step: StepControl {
@@ -67,7 +70,9 @@ fn adapted_branch_has_the_folds_of_a_fine_mesh() {
     }
     // Every point meets the tolerance, and the mesh grew with the spike.
     for p in &adapted.points {
-        let e = p.estimate.expect("adaptation on: every point has an estimate");
+        let e = p
+            .estimate
+            .expect("adaptation on: every point has an estimate");
         assert!(e <= tolerance, "estimate {e} at {}", p.parameter);
     }
     let (first, last) = (&adapted.points[0], adapted.points.last().unwrap());
@@ -95,7 +100,10 @@ fn fixed_coarse_mesh_reports_spurious_folds_as_converged() {
     let problem = BvpProblem::new(BallBratu, Scheme::Collocation, mesh).unwrap();
     let estimate = problem.residual_estimate(&located.solution).unwrap();
     let worst = estimate.iter().copied().fold(0.0, f64::max);
-    eprintln!("spurious fold at {} with estimate {worst:.2e}", spurious.parameter);
+    eprintln!(
+        "spurious fold at {} with estimate {worst:.2e}",
+        spurious.parameter
+    );
     assert!(worst > 1e-2, "{worst}");
 }
 
@@ -114,7 +122,10 @@ fn a_branch_that_outgrows_the_node_limit_fails_with_the_branch_so_far() {
         matches!(error.reason, ContinuationFailure::MeshLimit { max_intervals: 100, needed, .. } if needed > 100),
         "{error}"
     );
-    assert!(error.to_string().contains("mesh.max_intervals = 100"), "{error}");
+    assert!(
+        error.to_string().contains("mesh.max_intervals = 100"),
+        "{error}"
+    );
     assert!(!error.branch.points.is_empty());
     assert!(error.branch.points.iter().all(|p| p.intervals <= 100));
 }

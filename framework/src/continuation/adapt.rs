@@ -152,10 +152,8 @@ impl<M: Model + Clone> Run<'_, M> {
     ) -> Result<Resolved, ContinuationFailure> {
         let settings = &self.options.mesh;
         let order = estimate_order(self.problem.scheme);
-        let mut mesh =
-            equidistributing_mesh(&self.problem.mesh, estimates, order, settings).map_err(
-                |needed| self.mesh_limit(estimates, needed),
-            )?;
+        let mut mesh = equidistributing_mesh(&self.problem.mesh, estimates, order, settings)
+            .map_err(|needed| self.mesh_limit(estimates, needed))?;
         let (mut u, mut tau) = (u.to_vec(), tau.to_vec());
         let mut previous = f64::INFINITY;
         for _ in 0..ROUNDS {
@@ -184,10 +182,11 @@ impl<M: Model + Clone> Run<'_, M> {
 
     /// The failure of a point whose `estimates` need `needed` intervals.
     pub(super) fn mesh_limit(&self, estimates: &[&[f64]], needed: usize) -> ContinuationFailure {
-        let (interval, estimate) = estimates
-            .iter()
-            .map(|e| worst(e))
-            .fold((0, 0.0), |w, e| if e.1 > w.1 { e } else { w });
+        let (interval, estimate) =
+            estimates
+                .iter()
+                .map(|e| worst(e))
+                .fold((0, 0.0), |w, e| if e.1 > w.1 { e } else { w });
         ContinuationFailure::MeshLimit {
             estimate,
             x: self.problem.mesh.nodes()[interval],

@@ -43,6 +43,14 @@ pub enum SpecialKind {
     },
     /// A cusp on a fold curve, where two folds meet and vanish.
     Cusp,
+    /// Where a watched quantity (the continued parameter or an output)
+    /// takes an event's value (see [`Event`](super::Event)).
+    Event {
+        /// The parameter's or the output's name.
+        watched: String,
+        /// The value.
+        value: f64,
+    },
 }
 
 /// How well a special point is known.
@@ -98,6 +106,13 @@ pub enum StopReason {
     },
     /// The observer asked to stop.
     StoppedByObserver,
+    /// A stopping event was reached; the last point is the event.
+    Event {
+        /// The parameter's or the output's name.
+        watched: String,
+        /// The value.
+        value: f64,
+    },
 }
 
 /// A computed branch.
@@ -228,6 +243,16 @@ pub enum ContinuationFailure {
     /// A residual estimate is not finite, so the mesh cannot adapt to it.
     #[error(transparent)]
     Estimate(NonFiniteEstimate),
+    /// A stopping event was bracketed but could not be located.
+    #[error("the event {watched} = {value} could not be located: {reason}")]
+    Event {
+        /// The parameter's or the output's name.
+        watched: String,
+        /// The event's value.
+        value: f64,
+        /// Why the location failed.
+        reason: String,
+    },
     /// Moving a point onto an adapted mesh failed.
     #[error("moving the point onto the adapted mesh failed: {0}")]
     Remesh(NewtonError),

@@ -266,11 +266,17 @@ pub fn relocate<M: Model + Clone>(
     Ok(from_extended(problem, lambda, solution))
 }
 
-fn from_extended<M: Model + Clone>(
+/// The located fold of `problem` in its parameter `lambda` from a
+/// solution of its extended problem (on any mesh).
+pub(crate) fn from_extended<M: Model + Clone>(
     problem: &BvpProblem<M>,
     lambda: usize,
     solution: Solution,
 ) -> LocatedFold {
+    let mut problem = problem.clone();
+    problem.mesh = solution.mesh.clone();
+    let n_inner = problem.parameter_values().len();
+    problem.set_values(&solution.params[..n_inner]);
     let m = problem.model().states();
     let nodes = problem.mesh.nodes().len();
     let mut inner_u: Vec<f64> = (0..nodes)

@@ -1,10 +1,12 @@
 //! Two-parameter fold continuation: follow a located fold in a second
 //! parameter by pseudo-arclength continuation of the extended system. A fold
 //! of that curve in the second parameter is where two folds meet and vanish:
-//! a cusp, reported as [`SpecialKind::Cusp`].
+//! a cusp, reported as [`SpecialKind::Cusp`]. An event of the second
+//! parameter ([`ContinuationOptions::events`]) evaluates the curve there:
+//! its `located` point is the fold of the original problem at that value.
 
 use super::branch::{Branch, ContinuationError, SpecialKind};
-use super::fold::{extended_problem, LocatedFold};
+use super::fold::{extended_problem, from_extended, LocatedFold};
 use super::options::ContinuationOptions;
 use super::palc::Palc;
 use crate::error::SetupError;
@@ -36,9 +38,17 @@ pub fn run<M: Model + Clone, O: Observer>(
     extended.mesh = fold.extended.mesh.clone();
     extended.set_values(&fold.extended.params);
     let mut branch = Palc.run(&extended, &fold.extended, second, options, observer)?;
+    let lambda = problem.index(fold_parameter).map_err(setup)?;
     for special in &mut branch.specials {
-        if special.kind == SpecialKind::Fold {
-            special.kind = SpecialKind::Cusp;
+        match special.kind {
+            SpecialKind::Fold => special.kind = SpecialKind::Cusp,
+            SpecialKind::Event { .. } => {
+                if let Some(on_curve) = special.located.take() {
+                    let fold = from_extended(problem, lambda, on_curve.solution);
+                    special.located = Some(Box::new(fold));
+                }
+            }
+            _ => {}
         }
     }
     Ok(branch)

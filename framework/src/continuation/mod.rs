@@ -5,6 +5,7 @@
 mod adapt;
 mod arclength;
 mod branch;
+mod event;
 mod extremum;
 pub mod fold;
 pub mod fold_curve;
@@ -17,6 +18,7 @@ pub use branch::{
     Branch, BranchPoint, ContinuationError, ContinuationFailure, Location, SpecialKind,
     SpecialPoint, StopReason,
 };
+pub use event::{Event, Watched};
 pub use natural::Natural;
 pub use options::{Bounds, ContinuationOptions, Direction, Folds, MeshAdaptation, StepControl};
 pub use palc::Palc;

@@ -1,6 +1,7 @@
 //! Options of a continuation run. Each field documents meaning and range; the
 //! defaults are written only in the `Default` impls right below each struct.
 
+use super::event::{Event, Watched};
 use crate::error::SetupError;
 use crate::newton::NewtonOptions;
 
@@ -165,6 +166,10 @@ pub struct ContinuationOptions {
     pub start_stable: Option<bool>,
     /// Mesh adaptation along the branch (on by default).
     pub mesh: MeshAdaptation,
+    /// Values of the continued parameter or of outputs to land on exactly
+    /// (located by Newton with the location options); a stopping event
+    /// ends the run on it.
+    pub events: Vec<Event>,
 }
 
 impl Default for ContinuationOptions {
@@ -189,6 +194,7 @@ impl Default for ContinuationOptions {
             theta: 0.5,
             start_stable: None,
             mesh: MeshAdaptation::default(),
+            events: Vec::new(),
         }
     }
 }
@@ -242,12 +248,7 @@ impl ContinuationOptions {
                 self.max_steps >= 1,
                 "[1, inf)",
             ),
-            (
-                "mesh.tolerance",
-                a.tolerance,
-                a.tolerance > 0.0,
-                "(0, inf)",
-            ),
+            ("mesh.tolerance", a.tolerance, a.tolerance > 0.0, "(0, inf)"),
             (
                 "mesh.max_intervals",
                 a.max_intervals as f64,
@@ -255,6 +256,9 @@ impl ContinuationOptions {
                 "[1, inf)",
             ),
         ];
+        if let Some(e) = self.events.iter().find(|e| !e.value.is_finite()) {
+            return Err(range_error("events.value", e.value, "(-inf, inf)"));
+        }
         for (field, value, ok, range) in checks {
             if !ok || value.is_nan() {
                 return Err(range_error(field, value, range));
@@ -265,7 +269,7 @@ impl ContinuationOptions {
     }
 
     /// Check every output name in the options (`bounds.outputs`,
-    /// `extrema`, `step.guarded_outputs`) against the model's `outputs`.
+    /// `extrema`, `step.guarded_outputs`, `events`) against the model's `outputs`.
     ///
     /// # Errors
     /// [`SetupError::UnknownOutputIn`] naming the option, the name and the
@@ -277,6 +281,10 @@ impl ContinuationOptions {
             .iter()
             .map(|(name, _, _)| ("bounds.outputs", name))
             .chain(self.extrema.iter().map(|name| ("extrema", name)))
+            .chain(self.events.iter().filter_map(|e| match &e.watched {
+                Watched::Output(name) => Some(("events", name)),
+                Watched::Parameter => None,
+            }))
             .chain(
                 self.step
                     .guarded_outputs

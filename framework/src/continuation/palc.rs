@@ -7,6 +7,7 @@ use super::arclength::{dot, factored_tangent, tangent, weights, Arclength};
 use super::branch::{
     Branch, BranchPoint, ContinuationError, ContinuationFailure, SpecialKind, StopReason,
 };
+use super::event::Step;
 use super::extremum::Bracket;
 use super::options::{ContinuationOptions, Direction, Folds};
 use super::run::Run;
@@ -248,6 +249,18 @@ impl Palc {
                         run.branch.specials.push(special);
                     }
                 }
+            }
+            let step = Step {
+                index,
+                u: [&u, &u_new],
+                point: &point,
+            };
+            let event = run.events_in(&step, observer).map_err(|e| (e, ds))?;
+            if let Some((point, solution, reason)) = event {
+                observer.on_point(&point, &solution);
+                run.branch.points.push(point);
+                run.branch.stop = Some(reason);
+                return Ok(());
             }
             let flow = observer.on_point(&point, &solution);
             let stop = run.stop_reason(&point);

@@ -292,6 +292,9 @@ impl MacroProblem {
             // Fig 6c) and would otherwise swamp the arclength, leaving A to
             // creep.
             theta: 1e-9,
+            // A fixed mesh: the force maximum is re-located on the halved mesh
+            // for its error bar, which needs the mesh it was found on.
+            mesh: MeshAdaptation::off(),
             newton: self.newton.clone(),
             ..Default::default()
         };

@@ -153,6 +153,9 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
             direction,
             extrema: vec!["force".into()],
             start_stable: Some(true),
+            // The model grades its own mesh to the contact line and bounds the
+            // pull-off's error by a halved mesh (docs/notes.md: measured).
+            mesh: MeshAdaptation::off(),
             max_steps: 5000,
             newton: NewtonOptions {
                 // A corrector that needs more has most likely left the

@@ -116,6 +116,9 @@ fn through_folds<L: TractionLaw, S: Structure>(
         // The tension scales every N: weight the homotopy parameter, not the
         // (huge) state changes, so that steps are taken in s.
         theta: THETA,
+        // The homotopy only brings the start to s = 0; its mesh is the
+        // pull-off's, chosen by the model.
+        mesh: MeshAdaptation::off(),
         max_steps: 5000,
         newton: NewtonOptions {
             max_iterations: 16,
