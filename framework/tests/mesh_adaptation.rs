@@ -3,7 +3,12 @@
 //! branch spirals through its folds onto λ = 2. Followed up to u(0) = 12.5
 //! it has three folds; a fine graded fixed mesh gives them to ~5e-9.
 
-use tabor_framework::continuation::{ContinuationFailure, Location, MeshAdaptation};
+// A failed continuation returns the branch so far by value (as the library).
+#![allow(clippy::result_large_err)]
+
+use tabor_framework::continuation::{
+    ContinuationError, ContinuationFailure, Location, MeshAdaptation,
+};
 use tabor_framework::prelude::*;
 use tabor_framework::testing::BallBratu;
 
@@ -34,8 +39,6 @@ fn branch(mesh: Mesh, adaptation: MeshAdaptation) -> Result<Branch, Continuation
     };
     Palc.run(&problem, &start, "lambda", &options, &mut ())
 }
-
-use tabor_framework::continuation::ContinuationError;
 
 fn folds(branch: &Branch) -> Vec<&SpecialPoint> {
     branch.specials_of(&SpecialKind::Fold).collect()

@@ -200,7 +200,8 @@ pub fn curve(
             Ended::ContactClosed
         }
         Some(StopReason::OutputBound { output }) => Ended::OutputBound(output),
-        Some(StopReason::StoppedByObserver) | None => Ended::Stopped,
+        // The curve sets no events.
+        Some(StopReason::StoppedByObserver | StopReason::Event { .. }) | None => Ended::Stopped,
     };
     Ok(Curve {
         points,
