@@ -160,8 +160,8 @@ fn an_observer_can_decline_a_fold_location() {
 /// functional of the discrete problem).
 #[test]
 fn gauss_fold_against_the_closed_form() {
-    let (coarse, _, _) = located_fold(Scheme::Gauss { points: 4 }, 7);
-    let (fine, _, _) = located_fold(Scheme::Gauss { points: 4 }, 14);
+    let (coarse, _, _) = located_fold(Scheme::Gauss { points: 4 }, 7, true);
+    let (fine, _, _) = located_fold(Scheme::Gauss { points: 4 }, 14, true);
     let (e1, e2) = ((coarse - BRATU_FOLD).abs(), (fine - BRATU_FOLD).abs());
     eprintln!("gauss:4 fold errors {e1:.2e} (7 intervals), {e2:.2e} (14)");
     assert!(
