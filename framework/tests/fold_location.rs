@@ -30,6 +30,9 @@ fn folds() -> (BvpProblem<Gelfand>, ContinuationOptions, Branch) {
             ..Default::default()
         },
         max_steps: 400,
+        // One discrete problem throughout: `relocate` below solves on the
+        // problem's own mesh, which an adapted run would have left.
+        mesh: MeshAdaptation::off(),
         ..Default::default()
     };
     options.newton.max_iterations = 5;

@@ -194,6 +194,12 @@ fn rydberg_curve_peaks_at_its_pull_off() {
         .filter(|r| r.2)
         .map(|r| r.1)
         .fold(f64::NEG_INFINITY, f64::max);
-    assert!(peak <= f_c + error, "peak {peak} above F_c = {f_c} ± {error}");
-    assert!(peak > f_c * (1.0 - 1e-3), "peak {peak} far below F_c = {f_c}");
+    assert!(
+        peak <= f_c + error,
+        "peak {peak} above F_c = {f_c} ± {error}"
+    );
+    assert!(
+        peak > f_c * (1.0 - 1e-3),
+        "peak {peak} far below F_c = {f_c}"
+    );
 }

@@ -9,9 +9,7 @@ pub use args::{Cli, Command, InferParams, MacroParams, Params};
 use clap::Parser;
 
 use crate::exit::{self, JobError};
-use crate::jobs::{
-    bradley, curve, example, infer, infer_batch, macro_job, map, pulloff, sweep,
-};
+use crate::jobs::{bradley, curve, example, infer, infer_batch, macro_job, map, pulloff, sweep};
 use crate::naming::Naming;
 use crate::{config, interrupt, output, reproduce};
 
