@@ -47,6 +47,6 @@ fn shared_corpus_on_the_command_line() {
             args.push(leak(format!("{}={}", flag(name), text(value))));
         }
         let message = leak(spelled(case["message"].as_str().expect("a message")));
-        (args, &*message)
+        (args, message)
     }));
 }
