@@ -115,5 +115,7 @@ fn step_limit_short_of_h_max_fails_and_keeps_the_csv() {
     );
     assert!(stderr.contains("short of --h-max = 1e308"), "{stderr}");
     let rows = std::fs::read_to_string(&out).unwrap().lines().count();
-    assert_eq!(rows, 5002, "header and 5001 points");
+    // The header, the 5001 traced points and the located folds and maxima
+    // among them (a handful: the branch turns at most a few times).
+    assert!((5002..5002 + 10).contains(&rows), "{rows} rows");
 }

@@ -9,7 +9,7 @@
 //! them and the warm start could land on either branch: the curve is then
 //! left as computed and [`Ended::FoldAtHMax`] says so.
 
-use tabor_framework::continuation::{Direction, StopReason};
+use tabor_framework::continuation::{Direction, Location, StopReason};
 use tabor_framework::observe::OnPoint;
 use tabor_framework::prelude::*;
 
@@ -203,6 +203,20 @@ pub fn curve(
         // The curve sets no events.
         Some(StopReason::StoppedByObserver | StopReason::Event { .. }) | None => Ended::Stopped,
     };
+    // The located folds and force maxima in their places along the branch,
+    // so that the curve passes through its pull-off and turning points
+    // rather than only near them (those beyond a landed `h_max` dropped).
+    let mut located: Vec<_> = branch
+        .specials
+        .iter()
+        .filter(|s| matches!(s.location, Location::Converged { .. }))
+        .filter(|s| delta_max.is_none_or(|d| ended != Ended::ReachedHMax || s.parameter <= d))
+        .collect();
+    located.sort_by_key(|s| s.index);
+    for special in located.iter().rev() {
+        let point = as_point(special.parameter, special.outputs[force], special.stable_before);
+        points.insert(special.index.min(points.len()), point);
+    }
     Ok(Curve {
         points,
         ended,
