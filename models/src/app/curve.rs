@@ -214,7 +214,11 @@ pub fn curve(
         .collect();
     located.sort_by_key(|s| s.index);
     for special in located.iter().rev() {
-        let point = as_point(special.parameter, special.outputs[force], special.stable_before);
+        let point = as_point(
+            special.parameter,
+            special.outputs[force],
+            special.stable_before,
+        );
         points.insert(special.index.min(points.len()), point);
     }
     Ok(Curve {
