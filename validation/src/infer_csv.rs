@@ -18,9 +18,9 @@ use tabor_models::app::infer::Field;
 use tabor_models::app::{Measurement, Unknown};
 use tabor_models::tabor::SiInput;
 
-use crate::config::FORCE;
 use crate::exit::JobError;
 use crate::infer_input::units;
+use crate::units::FORCE;
 
 /// What a column holds.
 #[derive(Clone, Copy, Debug, PartialEq)]

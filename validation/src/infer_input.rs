@@ -1,15 +1,15 @@
 //! The input of `tabor infer` as the user gave it (flags or TOML keys,
 //! each value possibly with an uncertainty and a unit, read by
-//! [`config::uncertain`]) and its resolution into the app's [`InferSpec`].
+//! [`units::uncertain`]) and its resolution into the app's [`InferSpec`].
 
 use tabor_models::app::infer::Field;
 use tabor_models::app::{InferSpec, Unknown, DEFAULT_NU, INFER_TOLERANCE};
 use tabor_models::tabor::SiInput;
 use tabor_models::traction::LawSpec;
 
-use crate::config::{self, Uncertain, FORCE, LENGTH, PRESSURE, TENSION};
 use crate::exit::JobError;
 use crate::naming::Naming;
+use crate::units::{self, Uncertain, FORCE, LENGTH, PRESSURE, TENSION};
 
 /// The units of each input.
 pub fn units(field: Field) -> &'static [(&'static str, f64)] {
@@ -49,9 +49,9 @@ impl RawInfer {
         };
         let key = naming.key(field.name());
         if field == Field::Nu {
-            return config::uncertain(&key, text, &[], true).map(Some);
+            return units::uncertain(&key, text, &[], true).map(Some);
         }
-        config::uncertain(&key, text, units(field), self.unit_optional).map(Some)
+        units::uncertain(&key, text, units(field), self.unit_optional).map(Some)
     }
 
     /// The inversion, checked before any solve; `force_required` is false
@@ -69,7 +69,7 @@ impl RawInfer {
             None => LawSpec::default(),
         };
         let force = match &self.force {
-            Some(text) => Some(config::uncertain(
+            Some(text) => Some(units::uncertain(
                 &n("force"),
                 text,
                 FORCE,

@@ -25,3 +25,4 @@ pub mod output;
 pub mod plot;
 pub mod reference;
 pub mod reproduce;
+pub mod units;

@@ -2,6 +2,7 @@
 
 use std::str::FromStr;
 
+use super::field::Field;
 use super::{AppError, Input};
 use crate::error::ParameterError;
 use crate::tabor::{Dimensionless, SiInput};
@@ -75,6 +76,20 @@ impl MapAxis {
         }
     }
 
+    /// The SI input it sets, for an SI axis.
+    pub fn field(self) -> Option<Field> {
+        match self {
+            Self::Et => Some(Field::Et),
+            Self::Gamma => Some(Field::Gamma),
+            Self::Rs => Some(Field::Rs),
+            Self::Rf => Some(Field::Rf),
+            Self::Z0 => Some(Field::Z0),
+            Self::TPre => Some(Field::TPre),
+            Self::P => Some(Field::P),
+            Self::LambdaE | Self::LambdaT | Self::LambdaP | Self::Lambda | Self::RfBar => None,
+        }
+    }
+
     /// The library's name of the parameter it sets (`lambda_e`, `t_pre`;
     /// the λ axis sets `lambda_e`).
     pub fn name(self) -> &'static str {
@@ -83,13 +98,7 @@ impl MapAxis {
             Self::LambdaT => "lambda_t",
             Self::LambdaP => "lambda_p",
             Self::RfBar => "rf_bar",
-            Self::Et => "et",
-            Self::Gamma => "gamma",
-            Self::Rs => "rs",
-            Self::Rf => "rf",
-            Self::Z0 => "z0",
-            Self::TPre => "t_pre",
-            Self::P => "p",
+            si => si.field().map_or("", Field::name),
         }
     }
 
@@ -123,10 +132,7 @@ impl MapAxis {
 
     /// Whether it is an SI quantity.
     pub fn is_si(self) -> bool {
-        !matches!(
-            self,
-            Self::LambdaE | Self::LambdaT | Self::LambdaP | Self::Lambda | Self::RfBar
-        )
+        self.field().is_some()
     }
 
     /// Set a dimensionless axis in `d` (SI axes are set by [`Self::set_si`]).
@@ -142,15 +148,8 @@ impl MapAxis {
 
     /// Set an SI axis in `si`.
     fn set_si(self, si: &mut SiInput, v: f64) {
-        match self {
-            Self::Et => si.et = v,
-            Self::Gamma => si.gamma = v,
-            Self::Rs => si.rs = v,
-            Self::Rf => si.rf = v,
-            Self::Z0 => si.z0 = v,
-            Self::TPre => si.t_pre = v,
-            Self::P => si.p = v,
-            _ => {}
+        if let Some(field) = self.field() {
+            *si = field.with(si, v);
         }
     }
 }

@@ -27,6 +27,7 @@ mod cancel;
 mod curve;
 mod derived;
 mod error;
+mod field;
 pub mod infer;
 mod input;
 mod macro_job;

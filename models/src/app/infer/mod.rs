@@ -22,6 +22,7 @@ mod sensitivity;
 mod solve;
 mod unknown;
 
+pub use super::field::Field;
 pub use batch::{
     infer_batch, summarise, BatchOutcome, BatchRow, BatchSpec, GroupSummary, Measurement,
 };
@@ -30,7 +31,7 @@ pub use report::InferReport;
 pub use root::{brent, Bracket, Root};
 pub use sensitivity::{Sensitivity, STEP};
 pub use solve::{solve, Guess, Solved, Target};
-pub use unknown::{Field, Unknown};
+pub use unknown::Unknown;
 
 use super::AppError;
 use crate::error::{check_non_negative, check_positive};

@@ -15,7 +15,7 @@
 //! (`cargo run --release -p tabor-validation --example infer_sampling`).
 
 use super::forward::Forward;
-use super::unknown::Field;
+use crate::app::field::Field;
 use crate::app::AppError;
 use crate::tabor::SiInput;
 
