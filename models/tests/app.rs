@@ -151,3 +151,23 @@ fn a_cancelled_sweep_returns_the_points_computed_so_far() {
     let cold = app::pull_off(&Input::from_dimensionless(first.input).unwrap()).unwrap();
     assert_relative_eq!(first.pull_off.f_c, cold.0.f_c, max_relative = 1e-6);
 }
+
+#[test]
+fn contact_radius_in_the_bradley_limit_is_the_rigid_spheres() {
+    // Nearly rigid (λ_E = 1e-3): the membrane follows the sphere up by
+    // 0.39 z0 but stays flat over the contact zone, so the gap at the
+    // centre is the rigid pull-off gap G = 1 (the traction's zero) and the
+    // contact line, where the gap is G* = 3^(1/6), lies at R² = 2(G* − 1).
+    // The membrane's own sag over the zone, W(0) − W(A) > 0, moves the
+    // line inwards (G(A) = 1 + A²/2 + W(0) − W(A)), by 7e-4 relative as
+    // measured; 2e-3 leaves room for that and fails for a radius taken
+    // anywhere else (the mesh spacing there is 5e-2).
+    let input = Input::from_dimensionless(dimensionless(1e-3, f64::INFINITY)).unwrap();
+    let (report, _) = app::pull_off(&input).unwrap();
+    let rigid = (2.0 * (Lj39.contact_gap() - 1.0)).sqrt();
+    assert_relative_eq!(report.a_c, rigid, max_relative = 2e-3);
+    assert!(
+        report.a_c < rigid,
+        "the membrane's curvature pulls the line in"
+    );
+}

@@ -66,7 +66,8 @@ class Result:
 
 class PullOffResult(Result):
     """A pull-off: ``F_c`` (units of πγR_s) ± ``F_c_error``, ``H_c``,
-    ``Delta_c`` (units of z0), ``lambda_``, ``lambda_E``, ``lambda_T``,
+    ``Delta_c`` (units of z0), ``A_c`` (contact radius, units of
+    √(z0 R_s)), ``lambda_``, ``lambda_E``, ``lambda_T``,
     ``lambda_p`` (None when infinite), ``kind``, ``regime``, ``law``,
     ``tolerance``, ``mesh_points``; for SI input ``pull_off_force_N``,
     ``pull_off_displacement_m``, ``max_slope``, ``max_strain``,

@@ -23,7 +23,9 @@
 //! `--refine K` is the audit of the error estimate: for every `ok` point it
 //! also computes F_c from spacings h/2 … h/2^K (h = `DEFAULT_SPACING`; each
 //! run reports the value on its own halved mesh, like the base run), takes
-//! the finest as the reference and writes `true_error = |F_c − F_ref|` and
+//! the finest as the reference (going up to three halvings deeper while
+//! the reference's own estimate is above a quarter of the error it
+//! measures) and writes `true_error = |F_c − F_ref|` and
 //! `ratio = true_error / F_c_error` to `--refine-out` (the main CSV keeps
 //! its columns in both modes).
 
@@ -62,6 +64,8 @@ pub struct Solved {
     pub geometry: String,
     /// H at pull-off.
     pub h_c: f64,
+    /// Contact radius at pull-off.
+    pub a_c: f64,
     /// Nodes of the refined mesh.
     pub mesh_points: usize,
 }
@@ -141,6 +145,7 @@ fn solve(p: &Point) -> Outcome {
                 kind: label(&r.kind),
                 geometry: label(&r.geometry),
                 h_c: r.h_c,
+                a_c: r.a_c,
                 mesh_points: r.mesh_points,
             }),
             Ok(Err(e)) if e.is_bad_input() => Class::OutsideModel(e.to_string()),
@@ -153,35 +158,54 @@ fn solve(p: &Point) -> Outcome {
     }
 }
 
+/// Further halvings the audit may take beyond `--refine K` while its
+/// reference does not resolve the error it measures.
+const EXTRA_LEVELS: u32 = 3;
+
 /// Every call into the model for the refinement audit: F_c from spacings
-/// `DEFAULT_SPACING / 2^k`, k = 1 … `levels`, finest last.
+/// `DEFAULT_SPACING / 2^k`, k = 1 … `levels`, finest last, and further
+/// (up to [`EXTRA_LEVELS`] more) while the finest run's own estimate
+/// exceeds a quarter of its distance from `f_c`: a reference no more
+/// accurate than the error it is to measure would credit or blame the
+/// estimate with its own error.
 ///
 /// # Errors
 /// The message of the first level that fails or panics.
-fn refine(p: &Point, levels: u32) -> Result<Vec<Refined>, String> {
+fn refine(p: &Point, levels: u32, f_c: f64) -> Result<Vec<Refined>, String> {
     let d = dimensionless(p);
-    (1..=levels)
-        .map(|k| {
-            let spacing = DEFAULT_SPACING / f64::from(1u32 << k);
-            let run = || {
-                MicroProblem::rescaled(Lj39, &d, spacing, Scheme::Collocation)?.pull_off(&mut ())
-            };
-            let r = catch_unwind(AssertUnwindSafe(run))
-                .map_err(|payload| {
-                    format!(
-                        "h/{}: panic: {}",
-                        1u32 << k,
-                        panic_message(payload.as_ref())
-                    )
-                })?
-                .map_err(|e| format!("h/{}: {e}", 1u32 << k))?;
-            Ok(Refined {
-                f_c: r.f_c,
-                f_c_error: r.f_c_error,
-                mesh_points: r.mesh_points,
-            })
+    let level = |k: u32| {
+        let spacing = DEFAULT_SPACING / f64::from(1u32 << k);
+        let run =
+            || MicroProblem::rescaled(Lj39, &d, spacing, Scheme::Collocation)?.pull_off(&mut ());
+        let r = catch_unwind(AssertUnwindSafe(run))
+            .map_err(|payload| {
+                format!(
+                    "h/{}: panic: {}",
+                    1u32 << k,
+                    panic_message(payload.as_ref())
+                )
+            })?
+            .map_err(|e| format!("h/{}: {e}", 1u32 << k))?;
+        Ok(Refined {
+            f_c: r.f_c,
+            f_c_error: r.f_c_error,
+            mesh_points: r.mesh_points,
         })
-        .collect()
+    };
+    let mut runs = (1..=levels)
+        .map(level)
+        .collect::<Result<Vec<_>, String>>()?;
+    let unresolved = |runs: &[Refined]| {
+        runs.last()
+            .is_some_and(|r| r.f_c_error > 0.25 * (f_c - r.f_c).abs())
+    };
+    for k in levels + 1..=levels + EXTRA_LEVELS {
+        if !unresolved(&runs) {
+            break;
+        }
+        runs.push(level(k)?);
+    }
+    Ok(runs)
 }
 
 /// A unit enum's serde name (`force_maximum`, `split`).
@@ -214,9 +238,10 @@ fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
 
 /// Why an `ok` result cannot be trusted (empty: it can): a negative or
 /// non-finite F_c, one above the Bradley limit 2 beyond its estimate, an
-/// estimate above the 1e-6 relative goal, or, without pressure (where
-/// F_c lies between the JKR-type limit 1 and the Bradley limit 2), one
-/// below 1 beyond its estimate.
+/// estimate above the 1e-6 relative goal, or, without pressure and with
+/// the contact line inside half the hole (where F_c lies between the
+/// JKR-type limit 1 and the Bradley limit 2; a hole the sphere nearly
+/// covers holds less), one below 1 beyond its estimate.
 pub fn suspicion(s: &Solved, p: &Point) -> Vec<&'static str> {
     let mut why = Vec::new();
     if !(s.f_c.is_finite() && s.f_c_error.is_finite() && s.h_c.is_finite()) {
@@ -231,8 +256,9 @@ pub fn suspicion(s: &Solved, p: &Point) -> Vec<&'static str> {
     if s.f_c_error > 1e-6 * s.f_c.abs() {
         why.push("F_c_error > 1e-6 |F_c|");
     }
-    if p.lambda_p == f64::INFINITY && s.f_c < 1.0 - 1e-6 - s.f_c_error {
-        why.push("F_c below the JKR-type limit 1 without pressure");
+    let small_contact = s.a_c < 0.5 * p.rf_bar;
+    if p.lambda_p == f64::INFINITY && small_contact && s.f_c < 1.0 - 1e-6 - s.f_c_error {
+        why.push("F_c below the JKR-type limit 1 without pressure, contact inside half the hole");
     }
     why
 }
@@ -255,9 +281,9 @@ fn evaluate(point: Point, refine_levels: Option<u32>) -> Done {
     let outcome = solve(&point);
     let seconds = started.elapsed().as_secs_f64();
     let refined = match (&outcome.class, refine_levels) {
-        (Class::Ok(_), Some(levels)) => {
+        (Class::Ok(s), Some(levels)) => {
             let started = Instant::now();
-            let r = refine(&point, levels);
+            let r = refine(&point, levels, s.f_c);
             Some((r, started.elapsed().as_secs_f64()))
         }
         _ => None,

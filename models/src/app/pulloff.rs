@@ -41,6 +41,10 @@ pub struct PullOffReport {
     /// Δ = δ/z0 at pull-off.
     #[serde(rename = "Delta_c")]
     pub delta_c: f64,
+    /// Contact radius at pull-off in units of √(z0 R_s) (the radius where
+    /// the gap is the law's contact gap, its traction maximum).
+    #[serde(rename = "A_c")]
+    pub a_c: f64,
     /// Mesh nodes used (refined mesh).
     pub mesh_points: usize,
     /// Steps of the retraction branch.
@@ -79,9 +83,7 @@ pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), AppError> {
     let d = input.dimensionless;
     let problem = input.problem()?;
     let result = problem.pull_off(&mut ())?;
-    let validity = input
-        .si
-        .map(|si| Validity::of(&problem, &result.solution, &si));
+    let validity = input.si.map(|si| Validity::of(&problem, &result, &si));
     let (force, displacement) = match input.si {
         Some(si) => (
             Some(result.f_c * std::f64::consts::PI * si.gamma * si.rs),
@@ -102,6 +104,7 @@ pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), AppError> {
         geometry: result.geometry,
         h_c: result.h_c,
         delta_c: result.delta_c,
+        a_c: result.contact,
         mesh_points: result.mesh_points,
         branch_steps: result.branch_steps,
         pull_off_force_n: force,

@@ -17,7 +17,7 @@
 
 use tabor_framework::problem::Solution;
 
-use crate::micro::{contact_radius, Geometry, MicroProblem};
+use crate::micro::{Geometry, MicroProblem, PullOff};
 use crate::tabor::SiInput;
 use crate::traction::TractionLaw;
 
@@ -40,12 +40,9 @@ pub struct Validity {
 }
 
 impl Validity {
-    /// Of `solution`, a solution of `problem` (any mesh), for the SI input `si`.
-    pub fn of<L: TractionLaw>(
-        problem: &MicroProblem<L>,
-        solution: &Solution,
-        si: &SiInput,
-    ) -> Self {
+    /// Of the pull-off `pull` of `problem`, for the SI input `si`.
+    pub fn of<L: TractionLaw>(problem: &MicroProblem<L>, pull: &PullOff, si: &SiInput) -> Self {
+        let solution = &pull.solution;
         let ratio = (si.z0 / si.rs).sqrt();
         let (mut slope, mut strain) = (0.0_f64, 0.0_f64);
         for (r, [dw, n, dn]) in nodes(problem, solution) {
@@ -55,7 +52,7 @@ impl Validity {
         Self {
             max_slope: slope * ratio,
             max_strain: strain * si.z0 / si.rs,
-            contact_over_rs: contact_radius(problem, solution) * ratio,
+            contact_over_rs: pull.contact * ratio,
         }
     }
 

@@ -116,7 +116,7 @@ pub(crate) fn check<L: TractionLaw, S: Structure>(
         return unverified("finite", format!("F_c = {f}, estimate {e}"));
     }
     let rf = problem.problem.model().inner.rf;
-    let contact = contact_radius(problem, &pull.solution);
+    let contact = pull.contact;
     if contact >= MAX_CONTACT * rf {
         return Err(ModelError::ContactAtEdge { contact, rf });
     }

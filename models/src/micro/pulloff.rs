@@ -60,6 +60,9 @@ pub struct PullOff {
     pub h_c: f64,
     /// Apex height of the pressure bulge (0 without pressure).
     pub w_c: f64,
+    /// Radius of the contact line at pull-off (refined mesh; see
+    /// [`checks::contact_radius`]), in the model's unit of length.
+    pub contact: f64,
     /// Nodes of the refined mesh.
     pub mesh_points: usize,
     /// Layout of the membrane's radius on the mesh.
@@ -258,6 +261,7 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
         };
         Ok(PullOff {
             kind,
+            contact: checks::contact_radius(self, &fine),
             f_c: f_fine,
             f_c_error: ESTIMATE_SAFETY * (f_fine - f_coarse).abs() / (2f64.powi(order) - 1.0),
             delta_c,

@@ -35,6 +35,8 @@ pub struct Row<'a> {
     geometry: Option<&'a str>,
     #[serde(rename = "H_c")]
     h_c: Option<f64>,
+    #[serde(rename = "A_c")]
+    a_c: Option<f64>,
     mesh_points: Option<usize>,
     seconds: f64,
     /// The error message, or for a suspect `ok` row `suspect: <reasons>`.
@@ -62,6 +64,7 @@ impl<'a> Row<'a> {
             kind: solved.map(|s| s.kind.as_str()),
             geometry: solved.map(|s| s.geometry.as_str()),
             h_c: solved.map(|s| s.h_c),
+            a_c: solved.map(|s| s.a_c),
             mesh_points: solved.map(|s| s.mesh_points),
             seconds: done.seconds,
             message: message(done),
@@ -108,6 +111,9 @@ pub struct RefineRow {
     ref_mesh_points: Option<usize>,
     true_error: Option<f64>,
     ratio: Option<f64>,
+    /// `(true_error + F_ref_error) / F_c_error`: the ratio were the
+    /// reference off by its whole estimate.
+    ratio_bound: Option<f64>,
     seconds: f64,
     message: String,
 }
@@ -138,6 +144,9 @@ impl RefineRow {
             ref_mesh_points: finest.map(|r| r.mesh_points),
             true_error,
             ratio: true_error.map(|t| ratio(t, s.f_c_error)),
+            ratio_bound: true_error
+                .zip(finest)
+                .map(|(t, r)| ratio(t + r.f_c_error, s.f_c_error)),
             seconds: *seconds,
             message: levels.as_ref().err().cloned().unwrap_or_default(),
         })
@@ -315,16 +324,22 @@ impl Summary {
             .iter()
             .filter(|(_, r)| r.ratio.is_some_and(|x| x > 1.0))
             .count();
+        let worst_bound = ratios
+            .iter()
+            .filter_map(|(_, r)| r.ratio_bound)
+            .fold(0.0, f64::max);
         println!(
-            "\nrefinement audit ({}): {} audited, {} with ratio > 1",
+            "\nrefinement audit ({}): {} audited, {} with ratio > 1, worst bound {:.3}",
             path.display(),
             ratios.len(),
-            above
+            above,
+            worst_bound
         );
         for (d, r) in ratios.iter().take(10) {
             println!(
-                "  ratio {:>9.3}  {}: F_c = {:.10} ± {:.1e}, F_ref = {:.10}, true error {:.1e}",
+                "  ratio {:>9.3} (bound {:.3})  {}: F_c = {:.10} ± {:.1e}, F_ref = {:.10}, true error {:.1e}",
                 r.ratio.unwrap_or(f64::NAN),
+                r.ratio_bound.unwrap_or(f64::NAN),
                 inputs(d),
                 r.f_c,
                 r.f_c_error,
