@@ -9,8 +9,6 @@
 //! `TABOR_REQUIRE_BROWSER` is set (CI's `.ci/run` installs Chromium and
 //! sets it), where its absence fails.
 
-mod common;
-
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -121,7 +119,7 @@ fn reports_load_in_a_browser_with_every_figure() {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
     let (csv, svg) = (dir.join("map.csv"), dir.join("map.svg"));
-    let (code, _, err) = common::tabor(&[
+    let (code, _, err) = crate::common::tabor(&[
         "map",
         "--x",
         "lambda-e",
@@ -145,7 +143,8 @@ fn reports_load_in_a_browser_with_every_figure() {
     assert_eq!(code, 0, "{err}");
     check_page(&browser, &dir.join("map.html"), 1, &dir.join("map.png"));
     let figures = dir.join("fig3");
-    let (code, _, err) = common::tabor(&["reproduce", "fig3", "--out", figures.to_str().unwrap()]);
+    let (code, _, err) =
+        crate::common::tabor(&["reproduce", "fig3", "--out", figures.to_str().unwrap()]);
     assert_eq!(code, 0, "{err}");
     check_page(
         &browser,

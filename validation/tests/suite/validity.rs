@@ -1,10 +1,8 @@
 //! Physical validity of SI pull-offs: slope, strain and contact radius in
 //! physical units, with warnings beyond the model's approximations.
 
-mod common;
-
+use crate::common::tabor;
 use approx::assert_relative_eq;
-use common::tabor;
 use tabor_framework::prelude::*;
 use tabor_models::app::{graphene_example, pull_off, Input};
 use tabor_models::micro::{MicroProblem, DEFAULT_SPACING};

@@ -1,9 +1,7 @@
 //! The command line's successful runs: JSON output, SI and dimensionless
 //! input on every command, configuration files.
 
-mod common;
-
-use common::{scratch, tabor, write};
+use crate::common::{scratch, tabor, write};
 
 #[test]
 fn pulloff_json_has_the_documented_fields() {

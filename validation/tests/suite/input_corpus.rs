@@ -3,9 +3,7 @@
 //! exits 2 with one stderr line carrying the expected message, parameters
 //! spelled as flags (`{lambda_e}` → `--lambda-e`).
 
-mod common;
-
-use common::{assert_all_rejected, leak};
+use crate::common::{assert_all_rejected, leak};
 use serde_json::Value;
 
 /// The flag of the library's parameter `name`.
@@ -38,7 +36,7 @@ fn text(value: &Value) -> String {
 #[test]
 fn shared_corpus_on_the_command_line() {
     let corpus: Value =
-        serde_json::from_str(include_str!("data/input_corpus.json")).expect("corpus is JSON");
+        serde_json::from_str(include_str!("../data/input_corpus.json")).expect("corpus is JSON");
     let cases = corpus["cases"].as_array().expect("a list of cases");
     assert!(cases.len() >= 30, "the corpus lost cases: {}", cases.len());
     assert_all_rejected(cases.iter().map(|case| {

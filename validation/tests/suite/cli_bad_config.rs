@@ -3,9 +3,7 @@
 //! key as written (with the line, for syntax and type errors), and never
 //! panics.
 
-mod common;
-
-use common::{assert_all_rejected, leak, scratch, write};
+use crate::common::{assert_all_rejected, leak, scratch, write};
 
 #[test]
 fn configuration_file_corpus() {

@@ -2,9 +2,7 @@
 //! with one stderr line naming the parameter as the user wrote it (a flag,
 //! a path), and never panics. Configuration files: `cli_bad_config.rs`.
 
-mod common;
-
-use common::{assert_all_rejected, leak, scratch, write};
+use crate::common::{assert_all_rejected, leak, scratch, write};
 
 const SI: [&str; 10] = [
     "--et", "340", "--gamma", "0.2", "--rs", "4e-7", "--rf", "2e-6", "--z0", "1e-9",
@@ -427,7 +425,7 @@ fn command_line_corpus() {
     ];
     assert_all_rejected(cases);
     assert_eq!(
-        common::files(&dir),
+        crate::common::files(&dir),
         ["file"],
         "no output or temporary left behind"
     );

@@ -5,12 +5,10 @@
 //! negative force, inconsistent units, an empty CSV, a CSV missing a
 //! column) exits 2 with one line saying what is wrong.
 
-mod common;
-
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use common::{assert_all_rejected, leak, scratch, tabor, write};
+use crate::common::{assert_all_rejected, leak, scratch, tabor, write};
 
 const KNOWN: [&str; 8] = [
     "--et", "340", "--rs", "400e-9", "--rf", "2e-6", "--z0", "1e-9",

@@ -1,5 +1,4 @@
 //! Running the `tabor` binary from the tests.
-#![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 use std::process::Command;

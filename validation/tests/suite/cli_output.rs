@@ -2,13 +2,11 @@
 //! complete (or interrupted, but non-empty) result, never truncated first;
 //! unwritable outputs are refused before solving; Ctrl-C exits 130.
 
-mod common;
-
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use common::{files, scratch, tabor};
+use crate::common::{files, scratch, tabor};
 
 fn spawn(args: &[&str], dir: &Path) -> Child {
     Command::new(env!("CARGO_BIN_EXE_tabor"))

@@ -1,9 +1,7 @@
 //! `tabor map`: bad input is refused before any solve (exit 2, one line
 //! naming the flag as written), and an existing output survives it.
 
-mod common;
-
-use common::assert_rejected;
+use crate::common::assert_rejected;
 
 /// `tabor map` over λ_E × λ_T with `extra` arguments.
 fn map(extra: &[&str]) -> Vec<String> {

@@ -2,10 +2,8 @@
 //! says why a branch ended (λ_E = 1, 𝓡_f = 100: a disc branch retracted
 //! from the pressed-in start).
 
-mod common;
-
+use crate::common::{scratch, tabor};
 use approx::{assert_abs_diff_eq, assert_relative_eq};
-use common::{scratch, tabor};
 use tabor_models::app::{Cancel, Curve, Ended, Input};
 use tabor_models::tabor::Dimensionless;
 

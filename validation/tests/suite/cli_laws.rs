@@ -2,10 +2,8 @@
 //! micro jobs (TOML `law`, JSON `"law"`), `macro` from SI input, and
 //! `tabor bradley`.
 
-mod common;
-
+use crate::common::{assert_rejected, scratch, tabor, write};
 use approx::assert_relative_eq;
-use common::{assert_rejected, scratch, tabor, write};
 use tabor_framework::prelude::Scheme;
 use tabor_models::bradley::pressurized_pull_off;
 use tabor_models::micro::{MicroProblem, DEFAULT_SPACING};

@@ -1,0 +1,15 @@
+//! The integration tests of `tabor-models`, one module per file, built as one
+//! test binary: one link and one instantiation of the generic solvers
+//! for all of them (run one file's with `cargo test --release -p tabor-models
+//! --test suite <module>::`).
+
+mod app;
+mod hencky;
+mod infer;
+mod laws;
+mod map;
+mod micro;
+mod plate;
+mod plate_macro;
+mod structure;
+mod trust;
