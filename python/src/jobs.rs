@@ -5,7 +5,7 @@
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use serde_json::{json, Value};
-use tabor_models::app::{self, Cancel, Ended, Input, SweepSpec, Swept};
+use tabor_models::app::{self, Cancel, Input, SweepSpec, Swept};
 use tabor_models::error::readable;
 use tabor_models::tabor::{Regime, SiInput};
 
@@ -134,7 +134,8 @@ pub fn sweep(
 
 /// The retraction branch of `input` up to `h_max` until `cancel`; `done`
 /// counts its points. The JSON has the points, `ended`, `h_last`, `steps`,
-/// `description` and the `failure` of a step limit short of `h_max`.
+/// `description` and the `failure` of a curve short of what was asked
+/// ([`app::Curve::failure`]).
 pub fn curve(
     input: &Input,
     h_max: Option<f64>,
@@ -144,14 +145,7 @@ pub fn curve(
     let curve = app::curve(input, h_max, cancel, &mut |n| {
         done.store(n, Ordering::SeqCst)
     })?;
-    let failure = match (&curve.ended, h_max) {
-        (Ended::StepLimit { steps }, Some(h)) => Some(format!(
-            "the branch reached only H = {} in {steps} steps (its step limit), short of h_max = {}",
-            readable(curve.h_last()),
-            readable(h)
-        )),
-        _ => None,
-    };
+    let failure = curve.failure("h_max");
     text(&json!({
         "points": curve.points,
         "ended": curve.ended.label(),

@@ -56,6 +56,13 @@ pub enum Ended {
     OutputBound(String),
     /// Stopped by an observer.
     Stopped,
+    /// The film hangs free past the pull-off: the force fell below
+    /// [`DETACHED_FORCE`] of the branch's largest and the continuation
+    /// could go no further (with no load and no pretension the film's
+    /// tension vanishes with it, and the equations divide by it).
+    Detached,
+    /// The continuation failed: the points before the failure, and why.
+    Failed(String),
 }
 
 impl Ended {
@@ -70,6 +77,8 @@ impl Ended {
             Self::ContactClosed => "contact_closed",
             Self::OutputBound(_) => "output_bound",
             Self::Stopped => "stopped",
+            Self::Detached => "detached",
+            Self::Failed(_) => "failed",
         }
     }
 }
@@ -93,6 +102,21 @@ impl Curve {
         self.points.last().map_or(f64::NAN, |p| p.h)
     }
 
+    /// Why the curve falls short of what was asked, if it does: a failed
+    /// continuation, or the step limit short of a given `h_max` (named in
+    /// the message as the caller's user wrote it, `h_max_name`).
+    pub fn failure(&self, h_max_name: &str) -> Option<String> {
+        match (&self.ended, self.h_max) {
+            (Ended::Failed(reason), _) => Some(reason.clone()),
+            (Ended::StepLimit { steps }, Some(h)) => Some(format!(
+                "the branch reached only H = {} in {steps} steps (its step limit), short of {h_max_name} = {}",
+                readable(self.h_last()),
+                readable(h)
+            )),
+            _ => None,
+        }
+    }
+
     /// Why it ended, in words (`reached H = 0`).
     pub fn describe(&self) -> String {
         let h = readable(self.h_last());
@@ -108,9 +132,19 @@ impl Curve {
             Ended::ContactClosed => format!("the contact closed at H = {h}"),
             Ended::OutputBound(name) => format!("{name} left its bound at H = {h}"),
             Ended::Stopped => format!("stopped at H = {h}"),
+            Ended::Detached => {
+                format!("the film hangs free at H = {h}, the force there below {DETACHED_FORCE:e} of the largest")
+            }
+            Ended::Failed(reason) => format!("failed after H = {h}: {reason}"),
         }
     }
 }
+
+/// Force, relative to the branch's largest, below which a branch whose
+/// continuation fails past its pull-off ends as [`Ended::Detached`]: a
+/// short-ranged law (Morse, Rydberg) lets go of the film entirely within a
+/// few z0 of the pull-off (2e-31 of it at λ_E = 1, `morse:0.5`).
+pub const DETACHED_FORCE: f64 = 1e-12;
 
 /// Smallest `h_max` accepted, exclusive: the branch starts at `H = −0.2`.
 pub const H_MAX_ABOVE: f64 = -0.2;
@@ -133,8 +167,14 @@ pub fn check_h_max(h_max: f64) -> Result<f64, AppError> {
 /// of points traced after each; once `cancel` is raised the branch ends
 /// after its current point ([`Ended::Stopped`]) and what was traced is returned.
 ///
+/// A continuation that fails after its first point ends the curve there:
+/// [`Ended::Detached`] where the force has vanished (below
+/// [`DETACHED_FORCE`] of the largest), else [`Ended::Failed`], with the
+/// points before the failure, which the caller reports as a failure.
+///
 /// # Errors
-/// [`AppError`] for bad input, a failed continuation or landing solve.
+/// [`AppError`] for bad input, a continuation that fails before its first
+/// point, or a failed landing solve.
 pub fn curve(
     input: &Input,
     h_max: Option<f64>,
@@ -160,8 +200,25 @@ pub fn curve(
             Flow::Continue
         }
     });
-    let retraction = problem.retraction(delta_max, false, &mut keep)?;
-    let (branch, force) = (retraction.branch, retraction.force);
+    let (branch, force, direction, failed) = match problem.retraction(delta_max, false, &mut keep) {
+        Ok(r) => (r.branch, r.force, r.direction, None),
+        Err(ModelError::Continuation(e)) if !e.branch.points.is_empty() => {
+            let reason = e.to_string();
+            let branch = e.branch;
+            let force = branch
+                .output_names
+                .iter()
+                .position(|n| n == "force")
+                .ok_or_else(|| AppError::Solver(reason.clone()))?;
+            // The way the branch went before it failed.
+            let direction = match (branch.points.first(), branch.points.last()) {
+                (Some(a), Some(b)) if b.parameter < a.parameter => Direction::Decreasing,
+                _ => Direction::Increasing,
+            };
+            (branch, force, direction, Some(reason))
+        }
+        Err(e) => return Err(e.into()),
+    };
     let as_point = |delta: f64, f: f64, stable: Option<bool>| CurvePoint {
         h: delta - 1.0 - w_c,
         f,
@@ -173,11 +230,28 @@ pub fn curve(
         .map(|p| as_point(p.parameter, p.outputs[force], p.stable))
         .collect();
     let steps = branch.points.len().saturating_sub(1);
-    let ended = match branch.stop {
-        Some(StopReason::ParameterBound) if retraction.direction == Direction::Decreasing => {
+    let ended = match (failed, branch.stop.clone()) {
+        (Some(reason), _) => {
+            // The largest force, and whether the branch went past it to a
+            // force that has vanished.
+            let peak =
+                (0..points.len()).max_by(|&i, &j| points[i].f.abs().total_cmp(&points[j].f.abs()));
+            let vanished = |p: &CurvePoint, largest: f64| {
+                largest > 0.0 && p.f.abs() <= DETACHED_FORCE * largest
+            };
+            match (peak, points.last()) {
+                (Some(i), Some(last))
+                    if i + 1 < points.len() && vanished(last, points[i].f.abs()) =>
+                {
+                    Ended::Detached
+                }
+                _ => Ended::Failed(reason),
+            }
+        }
+        (None, Some(StopReason::ParameterBound)) if direction == Direction::Decreasing => {
             Ended::ReachedStart
         }
-        Some(StopReason::ParameterBound) => match (delta_max, before, &branch.points[..]) {
+        (None, Some(StopReason::ParameterBound)) => match (delta_max, before, &branch.points[..]) {
             (None, ..) => Ended::DefaultEnd,
             (Some(delta), Some(solution), [.., inside, beyond])
                 if inside.stable == beyond.stable =>
@@ -195,13 +269,15 @@ pub fn curve(
             }
             _ => Ended::FoldAtHMax,
         },
-        Some(StopReason::MaxSteps) => Ended::StepLimit { steps },
-        Some(StopReason::OutputBound { output }) if output == "contact_radius" => {
+        (None, Some(StopReason::MaxSteps)) => Ended::StepLimit { steps },
+        (None, Some(StopReason::OutputBound { output })) if output == "contact_radius" => {
             Ended::ContactClosed
         }
-        Some(StopReason::OutputBound { output }) => Ended::OutputBound(output),
+        (None, Some(StopReason::OutputBound { output })) => Ended::OutputBound(output),
         // The curve sets no events.
-        Some(StopReason::StoppedByObserver | StopReason::Event { .. }) | None => Ended::Stopped,
+        (None, Some(StopReason::StoppedByObserver | StopReason::Event { .. }) | None) => {
+            Ended::Stopped
+        }
     };
     // The located folds and force maxima in their places along the branch,
     // so that the curve passes through its pull-off and turning points

@@ -3,8 +3,7 @@
 
 use std::path::Path;
 
-use tabor_models::app::{self, CurvePoint, Ended, Input};
-use tabor_models::error::readable;
+use tabor_models::app::{self, CurvePoint, Input};
 
 use crate::exit::JobError;
 use crate::interrupt;
@@ -15,9 +14,10 @@ use crate::plot::{line_plot, Axes, Mark, Series, Style};
 /// one JSON object with `ended` and `h_last`.
 ///
 /// # Errors
-/// [`JobError`] as [`app::curve`]; a step limit short of a given `h_max` is a
-/// [`JobError::Solver`] saying how far it got, after the CSV of what was
-/// computed is written.
+/// [`JobError`] as [`app::curve`]; a curve short of what was asked
+/// ([`app::Curve::failure`]: a failed continuation, or the step limit short
+/// of a given `h_max`) is a [`JobError::Solver`] saying how far it got,
+/// after the CSV of what was computed is written.
 pub fn run(input: &Input, h_max: Option<f64>, out: &Path, json: bool) -> Result<(), JobError> {
     if let Some(h) = h_max {
         app::check_h_max(h).map_err(|e| JobError::from(e).named(crate::naming::Naming::Cli))?;
@@ -43,15 +43,14 @@ pub fn run(input: &Input, h_max: Option<f64>, out: &Path, json: bool) -> Result<
             curve.describe()
         );
     }
-    match (&curve.ended, h_max) {
-        (Ended::StepLimit { steps }, Some(h)) => Err(JobError::Solver(format!(
-            "the branch reached only H = {} in {steps} steps (its step limit), short of --h-max = {}; {} keeps the {} points computed",
-            readable(curve.h_last()),
-            readable(h),
+    match curve.failure("--h-max") {
+        Some(why) => Err(JobError::Solver(format!(
+            "{}; {} keeps the {} points computed",
+            why,
             out.display(),
             curve.points.len()
         ))),
-        _ => Ok(()),
+        None => Ok(()),
     }
 }
 

@@ -25,16 +25,20 @@ pub fn run() -> Result<(), JobError> {
     println!("tabor: graphene (Et = 340 N/m, nu = 0.165) over a 2 um-radius hole, 400 nm sphere, z0 = 1 nm, gamma = 0.2125 J/m2");
     let report = pulloff::table(&input)?;
     let h_max = 1.3 * report.h_c + 5.0;
-    let points = app::curve(&input, Some(h_max), interrupt::token(), &mut |_| ())?.points;
-    curve::write_csv(&csv, &points)?;
+    let branch = app::curve(&input, Some(h_max), interrupt::token(), &mut |_| ())?;
+    let points = &branch.points;
+    curve::write_csv(&csv, points)?;
     curve::write_svg(
         &svg,
         "Graphene (λ_E = 10) retracted from a 400 nm sphere",
         curve::Units::of(&input, &report),
         (report.h_c, report.f_c),
-        &points,
+        points,
     )?;
     println!();
     println!("wrote {} and {}", csv.display(), svg.display());
-    Ok(())
+    match branch.failure("the curve's end") {
+        Some(why) => Err(JobError::Solver(format!("the curve: {why}"))),
+        None => Ok(()),
+    }
 }

@@ -156,28 +156,22 @@ fn bradley_gives_two_and_the_pressurized_value() {
 
 /// `curve` with a law other than LJ runs its branch through the pull-off
 /// (H_c = 33.7): the largest force on the stable points is the pull-off's,
-/// from below, to the spacing of the branch's points. The branch ends at
-/// H = 36: further on, the corrector of a Morse or Rydberg branch stalls
-/// (docs/notes.md, "Known limitations").
+/// from below, to the spacing of the branch's points. Past it the
+/// short-ranged Rydberg law lets go of the film within a few z0: the branch
+/// ends there, exit 0, as `detached`, its last force below 1e-12 of the
+/// peak (the continuation cannot go on where the film carries no load).
 #[test]
-fn rydberg_curve_peaks_at_its_pull_off() {
-    let law = [
-        "--lambda-e",
-        "1",
-        "--rf-bar",
-        "100",
-        "--law",
-        "rydberg:0.5",
-        "--h-max",
-        "36",
-    ];
-    let pulloff = json(&[&["pulloff", "--json"][..], &law[..6]].concat());
+fn rydberg_curve_peaks_at_its_pull_off_and_ends_detached() {
+    let law = ["--lambda-e", "1", "--rf-bar", "100", "--law", "rydberg:0.5"];
+    let pulloff = json(&[&["pulloff", "--json"][..], &law[..]].concat());
     let f_c = pulloff["F_c"].as_f64().unwrap();
     let error = pulloff["F_c_error"].as_f64().unwrap();
     let dir = scratch("cli-laws-rydberg-curve");
     let out = dir.join("c.csv").display().to_string();
-    let (code, _, err) = tabor(&[&["curve", "--out", &out][..], &law].concat());
+    let (code, stdout, err) = tabor(&[&["curve", "--json", "--out", &out][..], &law].concat());
     assert_eq!(code, 0, "{err}");
+    let summary: serde_json::Value = serde_json::from_str(stdout.trim()).unwrap();
+    assert_eq!(summary["ended"], "detached", "{stdout}");
     let text = std::fs::read_to_string(&out).unwrap();
     let mut lines = text.lines();
     assert_eq!(lines.next(), Some("H,F,stable"));
@@ -200,4 +194,6 @@ fn rydberg_curve_peaks_at_its_pull_off() {
         peak > f_c * (1.0 - 1e-3),
         "peak {peak} far below F_c = {f_c}"
     );
+    let last = rows.last().unwrap().1;
+    assert!(last.abs() <= 1e-12 * peak, "last force {last}");
 }
