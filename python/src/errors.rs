@@ -7,8 +7,11 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+use tabor_models::app::given::Spelling;
 use tabor_models::app::AppError;
 use tabor_models::error::ParameterError;
+
+use crate::args::Keyword;
 
 /// Why a call produced no result, before it becomes a Python exception.
 #[derive(Debug)]
@@ -32,19 +35,6 @@ impl From<ParameterError> for Failure {
     fn from(e: ParameterError) -> Self {
         Self::App(e.into())
     }
-}
-
-/// The Python keyword of the app's parameter `name` (`tolerance` → `tol`,
-/// a sweep's `from` and `to` → `values[0]`, `values[-1]`; the others are
-/// spelled alike).
-pub fn keyword(name: &str) -> String {
-    match name {
-        "tolerance" => "tol",
-        "from" => "values[0]",
-        "to" => "values[-1]",
-        other => other,
-    }
-    .to_string()
 }
 
 /// The message of a panic payload.
@@ -87,10 +77,7 @@ pub fn to_py(py: Python<'_>, failure: Failure) -> PyErr {
     let kwargs = PyDict::new(py);
     let (class, message) = match failure {
         Failure::App(AppError::Parameter(p)) => {
-            let p = ParameterError {
-                name: keyword(&p.name),
-                ..p
-            };
+            let p = Keyword.parameter(p);
             let set = [
                 kwargs.set_item("parameter", &p.name),
                 kwargs.set_item("value", p.value),
@@ -102,6 +89,12 @@ pub fn to_py(py: Python<'_>, failure: Failure) -> PyErr {
             ("InputError", p.to_string())
         }
         Failure::App(AppError::Input(m)) => ("InputError", m),
+        Failure::App(AppError::Named { parameter, message }) => {
+            if let Err(e) = kwargs.set_item("parameter", Keyword.key(&parameter)) {
+                return e;
+            }
+            ("InputError", message)
+        }
         Failure::Input(m, parameter) => {
             if let Err(e) = kwargs.set_item("parameter", parameter) {
                 return e;

@@ -9,7 +9,7 @@ use tabor_models::app::{self, Cancel, Ended, Input, SweepSpec, Swept};
 use tabor_models::error::readable;
 use tabor_models::tabor::{Regime, SiInput};
 
-use crate::args::{self, Keywords};
+use crate::args::{Keyword, Keywords};
 use crate::errors::Failure;
 
 /// `value` as JSON text.
@@ -22,7 +22,7 @@ fn text(value: &impl serde::Serialize) -> Result<String, Failure> {
 /// # Errors
 /// [`Failure`] for bad input.
 pub fn input(kw: &Keywords, law: Option<&str>, tol: Option<f64>) -> Result<Input, Failure> {
-    let input = args::micro(kw, None)?.with_law(args::law(law)?);
+    let input = kw.micro(law).resolve(None, &Keyword)?;
     Ok(match tol {
         Some(tol) => input.with_tolerance(tol)?,
         None => input,
@@ -77,16 +77,11 @@ pub fn sweep_spec(
     kw: &Keywords,
     law: Option<&str>,
 ) -> Result<SweepSpec, Failure> {
-    let input = args::micro(kw, Some(parameter))?;
-    app::check_points(values.len(), "len(values)")?;
-    let spec = SweepSpec {
-        base: input.dimensionless,
-        law: args::law(law)?,
-        parameter,
-        from: values[0],
-        to: values[values.len() - 1],
-        points: values.len(),
-    };
+    let ends = (values.first(), values.last());
+    let (from, to) = (*ends.0.unwrap_or(&f64::NAN), *ends.1.unwrap_or(&f64::NAN));
+    let spec = kw
+        .micro(law)
+        .sweep(parameter, (from, to, values.len()), &Keyword)?;
     let inputs = spec.inputs()?;
     for (k, (d, &v)) in inputs.iter().zip(values).enumerate() {
         let expected = parameter.get(d);
@@ -166,7 +161,7 @@ pub fn curve(
 
 /// The macro pull-off and branch of `kw` up to contact radius `a_max`.
 pub fn macro_job(kw: &Keywords, a_max: Option<f64>) -> Result<String, Failure> {
-    let job = args::macro_job(kw)?;
+    let job = kw.macro_input().resolve(&Keyword)?;
     let (report, branch) = app::macro_branch(&job, a_max)?;
     let mut value = serde_json::to_value(&report).map_err(|e| Failure::Panic(e.to_string()))?;
     value["branch"] =

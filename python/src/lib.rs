@@ -52,7 +52,7 @@ fn tabor_parameters(py: Python<'_>, params: &Bound<'_, PyDict>) -> PyResult<Stri
     let kw = Keywords::extract(params)?;
     raise(
         py,
-        errors::guarded(|| jobs::tabor_parameters(&args::si(&kw)?)),
+        errors::guarded(|| jobs::tabor_parameters(&kw.micro(None).si(&args::Keyword)?)),
     )
 }
 

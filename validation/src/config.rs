@@ -9,10 +9,10 @@ use serde::Deserialize;
 use tabor_models::app::{Input, Swept};
 
 use crate::exit::JobError;
-use crate::input::RawInput;
 use crate::jobs::{pulloff, sweep};
 use crate::naming::Naming;
 use crate::units::{quantity, LENGTH, PRESSURE, TENSION};
+use tabor_models::app::given::RawInput;
 
 /// The commented template printed by `tabor example-config`.
 pub const EXAMPLE: &str = r#"# tabor configuration. Quantities carry units; give either the SI block
@@ -253,7 +253,7 @@ impl Config {
     /// law, [`JobError::Parameter`] under its key's name for a value out of
     /// range.
     pub fn input(&self) -> Result<Input, JobError> {
-        let input = self.raw()?.resolve(None, Naming::Toml)?;
+        let input = self.raw()?.resolve(None, &Naming::Toml)?;
         match self.tol {
             None => Ok(input),
             Some(tol) => Ok(input
@@ -318,9 +318,9 @@ pub fn run_file(path: &Path, json: bool) -> Result<(), JobError> {
         .sweep(
             s.swept().map_err(in_file)?,
             (s.from, s.to, s.points),
-            Naming::Toml,
+            &Naming::Toml,
         )
-        .map_err(in_file)?;
+        .map_err(|e| in_file(e.into()))?;
     let out = Path::new(&s.out);
     sweep::checked(&spec, out, (s.jobs, json), Naming::Toml).map_err(in_file)
 }

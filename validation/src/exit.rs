@@ -62,7 +62,7 @@ impl JobError {
 impl From<AppError> for JobError {
     fn from(e: AppError) -> Self {
         match e {
-            AppError::Input(m) => Self::Input(m),
+            AppError::Input(m) | AppError::Named { message: m, .. } => Self::Input(m),
             AppError::Parameter(p) => Self::Parameter(p),
             AppError::Solver(m) => Self::Solver(m),
         }

@@ -2,8 +2,8 @@
 //!
 //! The `tabor` command line and the reproduction of the paper against the
 //! authors' data. The jobs themselves are [`tabor_models::app`]'s; here
-//! [`cli`] parses, [`input`] and [`config`] turn flags and TOML keys into
-//! the application's inputs, [`jobs`] prints and writes what the jobs
+//! [`cli`] parses, [`config`] and [`naming`] turn flags and TOML keys into
+//! the application's inputs (resolved by [`tabor_models::app::given`]), [`jobs`] prints and writes what the jobs
 //! return, [`reproduce`] compares with the published CSVs (read by
 //! [`reference`]) and [`plot`] writes SVGs.
 #![warn(missing_docs)]
@@ -17,7 +17,6 @@ pub mod exit;
 pub mod figure;
 pub mod infer_csv;
 pub mod infer_input;
-pub mod input;
 pub mod interrupt;
 pub mod jobs;
 pub mod naming;

@@ -1,9 +1,9 @@
 //! How the user named the parameters (flags or TOML keys), and their
-//! library names turned into those.
+//! library names turned into those: the command line's [`Spelling`].
 
-use tabor_models::app::Swept;
+use tabor_models::app::given::Spelling;
+use tabor_models::app::{MapAxis, Swept};
 use tabor_models::error::ParameterError;
-use tabor_models::traction::{LawSpec, LawSpecError, LAW_SPELLINGS};
 
 /// How the user wrote the parameters: command-line flags (`--lambda-e`,
 /// `--from`) or TOML keys (`lambda_e`, `sweep.from`).
@@ -64,31 +64,25 @@ impl Naming {
 
     /// `p` under the user's name of its parameter.
     pub fn parameter(self, p: ParameterError) -> ParameterError {
-        ParameterError {
-            name: self.key(&p.name),
-            ..p
-        }
+        Spelling::parameter(&self, p)
+    }
+}
+
+impl Spelling for Naming {
+    fn key(&self, name: &str) -> String {
+        Naming::key(*self, name)
     }
 
-    /// How the user chose the swept parameter.
-    pub fn swept(self, swept: Swept) -> String {
+    /// `sweep --lambda-e` or `sweep.parameter = "lambda-e"`.
+    fn swept(&self, swept: Swept) -> String {
         match self {
             Self::Cli => format!("sweep {}", swept.flag()),
             Self::Toml => format!("sweep.parameter = \"{}\"", swept.flag()),
         }
     }
 
-    /// The law spelled `text`.
-    ///
-    /// # Errors
-    /// The message naming the flag or key, the text and the accepted
-    /// spellings, or the law's parameter out of range.
-    pub fn law(self, text: &str) -> Result<LawSpec, String> {
-        let key = self.key("law");
-        text.parse().map_err(|e| match e {
-            LawSpecError::Unknown(_) => format!("{key} = {text:?} is not one of {LAW_SPELLINGS}"),
-            LawSpecError::Parameter(p) => format!("{key} = {text:?}: {p}"),
-            LawSpecError::Table(t) => format!("{key} = {text:?}: {t}"),
-        })
+    /// `--x lambda-e` (maps are command-line only).
+    fn axis(&self, which: &str, axis: MapAxis) -> String {
+        format!("--{which} {}", axis.flag())
     }
 }

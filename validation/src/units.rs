@@ -35,14 +35,7 @@ pub const FORCE: &[(&str, f64)] = &[
     ("pN", 1e-12),
 ];
 
-/// A value with its standard uncertainty (0: exact).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Uncertain {
-    /// The value, SI.
-    pub value: f64,
-    /// Its standard uncertainty, SI.
-    pub sigma: f64,
-}
+pub use tabor_models::app::given::Uncertain;
 
 /// Parse `"<number> [± <number>[%]] [<unit>]"` for field `name`: the
 /// uncertainty as `±` or `+-` (`"340 ± 20 N/m"`, `"340+-20"`), absolute in

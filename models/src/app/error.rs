@@ -12,6 +12,17 @@ pub enum AppError {
     /// pressed-in start).
     #[error("{0}")]
     Input(String),
+    /// Conflicting, missing or malformed input that names one parameter:
+    /// `message` spells the parameters as the caller does
+    /// ([`Spelling`](super::given::Spelling)), `parameter` is the library's
+    /// name of the one at fault (a caller reports it as its own).
+    #[error("{message}")]
+    Named {
+        /// The parameter at fault, under the library's name.
+        parameter: String,
+        /// The message, as the caller spells the parameters.
+        message: String,
+    },
     /// A parameter out of range, under the library's name (`lambda_e`,
     /// `gamma_bar`); a caller renames it to what its user wrote.
     #[error(transparent)]

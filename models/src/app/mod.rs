@@ -19,6 +19,10 @@
 //! * [`infer`] over an [`InferSpec`] → [`InferReport`], γ (or Et, T_pre)
 //!   from a measured pull-off force; [`infer_batch`] over many.
 //!
+//! * [`given`]: the parameters as a caller was given them (flags, TOML
+//!   keys, Python keywords) resolved into those inputs, in messages that
+//!   spell them as the caller does.
+//!
 //! The long jobs ([`sweep`], [`curve`]) take a progress callback and a
 //! [`Cancel`] token, and return what they computed when cancelled.
 
@@ -28,6 +32,7 @@ mod curve;
 mod derived;
 mod error;
 mod field;
+pub mod given;
 pub mod infer;
 mod input;
 mod macro_job;

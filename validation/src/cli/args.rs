@@ -12,8 +12,8 @@ use tabor_models::app::infer::Field;
 use tabor_models::app::{MapAxis, Swept, Unknown};
 
 use crate::infer_input::RawInfer;
-use crate::input::{RawInput, RawMacro};
 use crate::reproduce::job::Figure;
+use tabor_models::app::given::{RawInput, RawMacro};
 
 /// `tabor`.
 #[derive(Parser)]

@@ -24,7 +24,7 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
     };
     match command {
         Command::Pulloff { params, tol, json } => {
-            let mut input = params.raw().resolve(None, Naming::Cli)?;
+            let mut input = params.raw().resolve(None, &Naming::Cli)?;
             if let Some(tol) = tol {
                 input = input.with_tolerance(tol).map_err(|e| named(e.into()))?;
             }
@@ -42,7 +42,7 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
         } => {
             let spec = params
                 .raw()
-                .sweep(parameter, (from, to, points), Naming::Cli)?;
+                .sweep(parameter, (from, to, points), &Naming::Cli)?;
             sweep::checked(&spec, &out, (jobs, json), Naming::Cli)
         }
         Command::Map {
@@ -76,7 +76,7 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
             out,
             json,
         } => {
-            let input = params.raw().resolve(None, Naming::Cli)?;
+            let input = params.raw().resolve(None, &Naming::Cli)?;
             curve::run(&input, h_max, &out, json).map_err(named)
         }
         Command::Bradley {
@@ -86,7 +86,7 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
             points,
             json,
         } => {
-            let input = params.raw().resolve(None, Naming::Cli)?;
+            let input = params.raw().resolve(None, &Naming::Cli)?;
             bradley::run(&input, (h_max, points), out.as_deref(), json).map_err(named)
         }
         Command::Macro {
@@ -95,7 +95,7 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
             json,
             out,
         } => {
-            let job = params.raw().resolve(Naming::Cli)?;
+            let job = params.raw().resolve(&Naming::Cli)?;
             macro_job::run(&job, a_max, json, out.as_deref()).map_err(named)
         }
         Command::Run { file, json } => config::run_file(&file, json),

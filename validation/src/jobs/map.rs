@@ -11,10 +11,10 @@ use crate::exit::JobError;
 use crate::figure::heatmap::{heatmap_svg, Heatmap};
 use crate::figure::html::{Figure, Report, Table, Verdict};
 use crate::figure::write_text;
-use crate::input::RawInput;
 use crate::interrupt;
 use crate::naming::Naming;
 use crate::output::{check_writable, write_csv};
+use tabor_models::app::given::RawInput;
 
 /// The map's axes and outputs as given on the command line.
 pub struct MapArgs {
@@ -76,35 +76,6 @@ fn mark(text: &str) -> Result<(f64, f64), JobError> {
     Ok((x, y))
 }
 
-/// The raw parameters with `axis` set to `value` (standing in until the
-/// map sets it), refusing it if given too.
-fn with_axis(raw: &RawInput, axis: MapAxis, value: f64, flag: &str) -> Result<RawInput, JobError> {
-    let mut raw = raw.clone();
-    let slot = match axis.name() {
-        "lambda_e" => &mut raw.lambda_e,
-        "lambda_t" => &mut raw.lambda_t,
-        "lambda_p" => &mut raw.lambda_p,
-        "rf_bar" => &mut raw.rf_bar,
-        "et" => &mut raw.et,
-        "gamma" => &mut raw.gamma,
-        "rs" => &mut raw.rs,
-        "rf" => &mut raw.rf,
-        "z0" => &mut raw.z0,
-        "t_pre" => &mut raw.t_pre,
-        _ => &mut raw.p,
-    };
-    if slot.is_some() {
-        return Err(JobError::Input(format!(
-            "{flag} {} and {} cannot be combined: the map sets {}",
-            axis.flag(),
-            Naming::Cli.key(axis.name()),
-            axis.name()
-        )));
-    }
-    *slot = Some(value);
-    Ok(raw)
-}
-
 /// A map error under the user's names: the axes' ranges and counts as
 /// `--x-range`, `--points`, a point out of range as the axis' range.
 fn named(e: app::AppError, (x, y): (MapAxis, MapAxis)) -> JobError {
@@ -144,8 +115,8 @@ pub fn run(raw: &RawInput, args: &MapArgs) -> Result<(), JobError> {
     );
     let (nx, ny) = points(&args.points)?;
     let mark = args.mark.as_deref().map(mark).transpose()?;
-    let raw = with_axis(raw, args.x.0, xr.0, "--x")?;
-    let raw = with_axis(&raw, args.y.0, yr.0, "--y")?;
+    let raw = raw.with_axis(("x", args.x.0), xr.0, &Naming::Cli)?;
+    let raw = raw.with_axis(("y", args.y.0), yr.0, &Naming::Cli)?;
     let axis = |(a, (from, to), n): (MapAxis, (f64, f64), usize)| MapRange {
         axis: a,
         from,
@@ -158,7 +129,7 @@ pub fn run(raw: &RawInput, args: &MapArgs) -> Result<(), JobError> {
     // The ranges first, so that a bad end is named as the range.
     x.values("x").map_err(|e| named(e, axes))?;
     y.values("y").map_err(|e| named(e, axes))?;
-    let base = raw.resolve(None, Naming::Cli)?;
+    let base = raw.resolve(None, &Naming::Cli)?;
     let spec = MapSpec { base, x, y };
     spec.check().map_err(|e| named(e, axes))?;
     let jobs = app::jobs(args.jobs).map_err(|e| JobError::from(e).named(Naming::Cli))?;

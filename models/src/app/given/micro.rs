@@ -1,0 +1,286 @@
+//! The micro-model parameters as given ([`RawInput`]) and their resolution
+//! into an [`Input`], a [`SweepSpec`] or the SI input alone.
+
+use super::{at, exclusive, first, law, need, Spelling};
+use crate::app::{check_points, AppError, Input, MapAxis, SweepSpec, Swept, DEFAULT_NU};
+use crate::tabor::{Dimensionless, SiInput};
+use crate::traction::{AnyLaw, LawSpec};
+
+/// The physical parameters of a micro job as given, each absent unless
+/// the caller gave it (SI values already in SI units).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RawInput {
+    /// λ_E.
+    pub lambda_e: Option<f64>,
+    /// λ_T.
+    pub lambda_t: Option<f64>,
+    /// λ_p.
+    pub lambda_p: Option<f64>,
+    /// 𝓡_f.
+    pub rf_bar: Option<f64>,
+    /// Et, N/m.
+    pub et: Option<f64>,
+    /// γ, J/m².
+    pub gamma: Option<f64>,
+    /// R_s, m.
+    pub rs: Option<f64>,
+    /// R_f, m.
+    pub rf: Option<f64>,
+    /// z0, m.
+    pub z0: Option<f64>,
+    /// T_pre, N/m.
+    pub t_pre: Option<f64>,
+    /// p, Pa.
+    pub p: Option<f64>,
+    /// ν (default 0.165).
+    pub nu: Option<f64>,
+    /// The law's spelling (default `lj-3-9`).
+    pub law: Option<String>,
+}
+
+impl RawInput {
+    fn dimensionless_keys(&self) -> [(&'static str, Option<f64>); 4] {
+        [
+            ("lambda_e", self.lambda_e),
+            ("rf_bar", self.rf_bar),
+            ("lambda_t", self.lambda_t),
+            ("lambda_p", self.lambda_p),
+        ]
+    }
+
+    fn si_keys(&self) -> [(&'static str, Option<f64>); 7] {
+        [
+            ("et", self.et),
+            ("gamma", self.gamma),
+            ("rs", self.rs),
+            ("rf", self.rf),
+            ("z0", self.z0),
+            ("t_pre", self.t_pre),
+            ("p", self.p),
+        ]
+    }
+
+    /// The slot of the parameter named `name` (`lambda_e`, `t_pre`).
+    fn slot(&mut self, name: &str) -> Option<&mut Option<f64>> {
+        Some(match name {
+            "lambda_e" => &mut self.lambda_e,
+            "lambda_t" => &mut self.lambda_t,
+            "lambda_p" => &mut self.lambda_p,
+            "rf_bar" => &mut self.rf_bar,
+            "et" => &mut self.et,
+            "gamma" => &mut self.gamma,
+            "rs" => &mut self.rs,
+            "rf" => &mut self.rf,
+            "z0" => &mut self.z0,
+            "t_pre" => &mut self.t_pre,
+            "p" => &mut self.p,
+            "nu" => &mut self.nu,
+            _ => return None,
+        })
+    }
+
+    /// Refuse the swept parameter, or the SI input it replaces, given too.
+    fn check_swept(&self, swept: Swept, spelling: &dyn Spelling) -> Result<(), AppError> {
+        let keys: Vec<_> = self
+            .dimensionless_keys()
+            .into_iter()
+            .chain(self.si_keys())
+            .filter(|(k, _)| *k == swept.name() || Some(*k) == swept.si_name())
+            .collect();
+        match first(&keys) {
+            Some(key) => Err(at(
+                key,
+                format!(
+                    "{} and {} cannot be combined: the sweep sets {}",
+                    spelling.swept(swept),
+                    spelling.key(key),
+                    swept.column()
+                ),
+            )),
+            None => Ok(()),
+        }
+    }
+
+    /// These parameters with the map's `axis` (`which`: `x` or `y`) set to
+    /// `value`, standing in until the map sets it.
+    ///
+    /// # Errors
+    /// [`AppError::Named`] for the axis' parameter given too.
+    pub fn with_axis(
+        &self,
+        (which, axis): (&str, MapAxis),
+        value: f64,
+        spelling: &dyn Spelling,
+    ) -> Result<Self, AppError> {
+        let mut raw = self.clone();
+        let Some(slot) = raw.slot(axis.name()) else {
+            return Err(AppError::Input(format!("no parameter {}", axis.name())));
+        };
+        if slot.is_some() {
+            return Err(at(
+                axis.name(),
+                format!(
+                    "{} and {} cannot be combined: the map sets {}",
+                    spelling.axis(which, axis),
+                    spelling.key(axis.name()),
+                    axis.name()
+                ),
+            ));
+        }
+        *slot = Some(value);
+        Ok(raw)
+    }
+
+    /// The job input, for a sweep of `swept` if given (its λ then comes
+    /// from the sweep and may not be given here). With SI input and a
+    /// table in SI units (`g_m,traction_Pa`), z0 and γ are the table's own
+    /// and may not be given; with dimensionless input such a table gives
+    /// the law's shape.
+    ///
+    /// # Errors
+    /// [`AppError::Named`] for conflicting or missing parameters or a bad
+    /// law, [`AppError::Parameter`] (spelled) for a value out of range,
+    /// [`AppError::Input`] for a λ derived from SI input out of range.
+    pub fn resolve(
+        &self,
+        swept: Option<Swept>,
+        spelling: &dyn Spelling,
+    ) -> Result<Input, AppError> {
+        let law = law(self.law.as_deref(), spelling)?;
+        let dimensionless = exclusive(&self.si_keys(), &self.dimensionless_keys(), spelling)?;
+        if let Some(swept) = swept {
+            self.check_swept(swept, spelling)?;
+        }
+        let nu = self.nu.unwrap_or(DEFAULT_NU);
+        if let Some(d) = dimensionless {
+            let with = format!("with {}", spelling.key(d));
+            let need = |v, key| need(v, key, &with, spelling);
+            let d = Dimensionless {
+                // The swept λ is set by the sweep; 1 stands in until then.
+                lambda_e: match swept {
+                    Some(Swept::LambdaE) => 1.0,
+                    _ => need(self.lambda_e, "lambda_e")?,
+                },
+                lambda_t: self.lambda_t.unwrap_or(f64::INFINITY),
+                lambda_p: self.lambda_p.unwrap_or(f64::INFINITY),
+                rf_bar: need(self.rf_bar, "rf_bar")?,
+                nu,
+            };
+            let input = Input::from_dimensionless(d).map_err(|e| spelling.named(e))?;
+            return Ok(input.with_law(law));
+        }
+        let n = |k: &str| spelling.key(k);
+        let why = if swept == Some(Swept::LambdaE) {
+            format!("(or give {})", n("rf_bar"))
+        } else {
+            format!("(or give {} and {})", n("lambda_e"), n("rf_bar"))
+        };
+        let (z0, gamma) = self.table_scales(&law, spelling)?;
+        let need = |v, key| need(v, key, &why, spelling);
+        let si = SiInput {
+            et: need(self.et, "et")?,
+            gamma: need(gamma, "gamma")?,
+            rs: need(self.rs, "rs")?,
+            rf: need(self.rf, "rf")?,
+            z0: need(z0, "z0")?,
+            t_pre: self.t_pre.unwrap_or(0.0),
+            p: self.p.unwrap_or(0.0),
+            nu,
+        };
+        let input = Input::from_si_named(si, &n).map_err(|e| spelling.named(e))?;
+        Ok(input.with_law(law))
+    }
+
+    /// z0 and γ: as given, or a table's own for a table in SI units
+    /// (refusing them given too).
+    ///
+    /// # Errors
+    /// [`AppError::Named`] for an unreadable table or z0 or γ given with
+    /// an SI table.
+    fn table_scales(
+        &self,
+        law: &LawSpec,
+        spelling: &dyn Spelling,
+    ) -> Result<(Option<f64>, Option<f64>), AppError> {
+        let LawSpec::Table { .. } = law else {
+            return Ok((self.z0, self.gamma));
+        };
+        let key = spelling.key("law");
+        let table = match law.build() {
+            Ok(AnyLaw::Table(table)) => table,
+            Ok(_) => return Ok((self.z0, self.gamma)),
+            Err(e) => return Err(at("law", format!("{key} = \"{law}\": {e}"))),
+        };
+        let (Some(z0), Some(gamma)) = (table.z0(), table.gamma()) else {
+            return Ok((self.z0, self.gamma));
+        };
+        let given = [
+            (
+                "gamma",
+                self.gamma,
+                "work of separation is γ",
+                gamma,
+                "J/m²",
+            ),
+            ("z0", self.z0, "zero crossing is z0", z0, "m"),
+        ];
+        if let Some((name, _, what, value, unit)) = given.iter().find(|g| g.1.is_some()) {
+            return Err(at(
+                name,
+                format!(
+                    "{} and {key} {law} cannot be combined: the table's own {what} = {value:.4e} {unit}",
+                    spelling.key(name),
+                ),
+            ));
+        }
+        Ok((Some(z0), Some(gamma)))
+    }
+
+    /// The SI input alone (for the Tabor parameters, without a law's
+    /// range of λ).
+    ///
+    /// # Errors
+    /// [`AppError::Named`] for a missing value, [`AppError::Parameter`]
+    /// (spelled) for one out of range.
+    pub fn si(&self, spelling: &dyn Spelling) -> Result<SiInput, AppError> {
+        let why = "for the Tabor parameters";
+        let need = |v, key| need(v, key, why, spelling);
+        let si = SiInput {
+            et: need(self.et, "et")?,
+            gamma: need(self.gamma, "gamma")?,
+            rs: need(self.rs, "rs")?,
+            rf: need(self.rf, "rf")?,
+            z0: need(self.z0, "z0")?,
+            t_pre: self.t_pre.unwrap_or(0.0),
+            p: self.p.unwrap_or(0.0),
+            nu: self.nu.unwrap_or(DEFAULT_NU),
+        };
+        si.validate().map_err(|e| spelling.named(e.into()))?;
+        Ok(si)
+    }
+
+    /// The sweep of `parameter` over `(from, to, points)` from these
+    /// parameters, checked before any solve.
+    ///
+    /// # Errors
+    /// As [`RawInput::resolve`], and for a bad range (spelled).
+    pub fn sweep(
+        &self,
+        parameter: Swept,
+        (from, to, points): (f64, f64, usize),
+        spelling: &dyn Spelling,
+    ) -> Result<SweepSpec, AppError> {
+        let input = self.resolve(Some(parameter), spelling)?;
+        let spec = SweepSpec {
+            base: input.dimensionless,
+            law: input.law,
+            parameter,
+            from,
+            to,
+            points,
+        };
+        check_points(points, &spelling.key("points"))?;
+        spec.inputs().map_err(|e| spelling.named(e))?;
+        Ok(spec)
+    }
+}
