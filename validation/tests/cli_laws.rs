@@ -203,3 +203,53 @@ fn rydberg_curve_peaks_at_its_pull_off() {
         "peak {peak} far below F_c = {f_c}"
     );
 }
+
+/// A table in SI units (`tests/data/lj_si.csv`: LJ 3–9 with z0 = 0.5 nm,
+/// γ = 0.2 J/m²) defines z0 and γ: giving either as well is refused, on
+/// the command line and in a TOML file, naming both; without them the
+/// pull-off runs on the table's values.
+#[test]
+fn an_si_table_defines_z0_and_gamma() {
+    let table = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/lj_si.csv");
+    let law = format!("table:{table}");
+    let base = ["pulloff", "--et", "340", "--rs", "4e-7", "--rf", "2e-6"];
+    let with = |extra: &[&str]| -> Vec<String> {
+        base.iter()
+            .chain(extra)
+            .map(|s| s.to_string())
+            .chain(["--law".to_string(), law.clone()])
+            .collect()
+    };
+    let args = with(&["--gamma", "0.2"]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    assert_rejected(
+        &args,
+        &format!("--gamma and --law {law} cannot be combined: the table's own work of separation is γ = 0.2 J/m²"),
+    );
+    let args = with(&["--z0", "1e-9"]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    assert_rejected(
+        &args,
+        &format!("--z0 and --law {law} cannot be combined: the table's own zero crossing is z0 = 5e-10 m"),
+    );
+    let dir = scratch("si-table");
+    let file = write(
+        &dir,
+        "job.toml",
+        &format!("et = \"340 N/m\"\nrs = \"400 nm\"\nrf = \"2 um\"\ngamma = \"0.2 J/m^2\"\nlaw = \"{law}\"\n"),
+    );
+    assert_rejected(
+        &["run", &file],
+        &format!("gamma and law {law} cannot be combined"),
+    );
+    let args = with(&["--json"]);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let report = json(&args);
+    // λ_E = √(γ/Et) R_s/z0 with the table's γ and z0.
+    let lambda_e = (0.2_f64 / 340.0).sqrt() * 4e-7 / 0.5e-9;
+    assert_relative_eq!(
+        report["lambda_E"].as_f64().unwrap(),
+        lambda_e,
+        max_relative = 1e-6
+    );
+}

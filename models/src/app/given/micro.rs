@@ -3,6 +3,7 @@
 
 use super::{at, exclusive, first, law, need, Spelling};
 use crate::app::{check_points, AppError, Input, MapAxis, SweepSpec, Swept, DEFAULT_NU};
+use crate::error::readable;
 use crate::tabor::{Dimensionless, SiInput};
 use crate::traction::{AnyLaw, LawSpec};
 
@@ -228,8 +229,10 @@ impl RawInput {
             return Err(at(
                 name,
                 format!(
-                    "{} and {key} {law} cannot be combined: the table's own {what} = {value:.4e} {unit}",
+                    "{} and {key} {law} cannot be combined: the table's own {what} = {} {unit}",
                     spelling.key(name),
+                    // Six significant digits.
+                    readable(format!("{value:.5e}").parse().unwrap_or(*value))
                 ),
             ));
         }

@@ -7,7 +7,10 @@
 //! * `g_m,traction_Pa`: the gap in metres and the traction in pascals
 //!   (attractive positive), from which the table's own zero crossing is z0
 //!   and its own work of separation `∫_{z0}^∞ σ dg` is γ
-//!   ([`Table::z0`], [`Table::gamma`]).
+//!   ([`Table::z0`], [`Table::gamma`]). With SI input these are the
+//!   problem's z0 and γ, and giving either as well is refused
+//!   ([`RawInput::resolve`](crate::app::given::RawInput::resolve)); with
+//!   dimensionless input only the table's shape (below) is used.
 //!
 //! Lines starting with `#` are comments. Gaps increase strictly and are
 //! positive; the traction is repulsive (negative) on the first rows, changes
