@@ -13,7 +13,7 @@ use crate::args::{Keyword, Keywords};
 use crate::errors::Failure;
 
 /// `value` as JSON text.
-fn text(value: &impl serde::Serialize) -> Result<String, Failure> {
+pub fn text(value: &impl serde::Serialize) -> Result<String, Failure> {
     serde_json::to_string(value).map_err(|e| Failure::Panic(format!("serializing a result: {e}")))
 }
 

@@ -6,7 +6,9 @@
 
 mod args;
 mod errors;
+mod infer_job;
 mod jobs;
+mod map_job;
 mod watch;
 
 use pyo3::prelude::*;
@@ -129,6 +131,54 @@ fn bradley(
     )
 }
 
+/// An inversion: (JSON, exception that stopped it or None). The solve is
+/// not interrupted: Ctrl-C is raised when it returns.
+#[pyfunction]
+#[pyo3(signature = (params, unknown="gamma", law=None, tol=None))]
+fn infer(
+    py: Python<'_>,
+    params: &Bound<'_, PyDict>,
+    unknown: &str,
+    law: Option<&str>,
+    tol: Option<f64>,
+) -> PyResult<Py<PyTuple>> {
+    let kw = Keywords::extract(params)?;
+    let spec = raise(
+        py,
+        errors::guarded(|| infer_job::spec(&kw, unknown, law, tol)),
+    )?;
+    let run = watch::watched(py, None, None, |_, _| infer_job::run(&spec));
+    watched_result(py, run)
+}
+
+/// A map: (JSON, exception that stopped it or None).
+#[pyfunction]
+#[pyo3(signature = (x, x_range, y, y_range, points, params, law=None, jobs=None, progress=None))]
+#[allow(clippy::too_many_arguments)]
+fn map(
+    py: Python<'_>,
+    x: &str,
+    x_range: (f64, f64),
+    y: &str,
+    y_range: (f64, f64),
+    points: (usize, usize),
+    params: &Bound<'_, PyDict>,
+    law: Option<&str>,
+    jobs: Option<usize>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<Py<PyTuple>> {
+    let kw = Keywords::extract(params)?;
+    let spec = raise(
+        py,
+        errors::guarded(|| map_job::spec(&kw, law, [(x, x_range), (y, y_range)], points)),
+    )?;
+    let total = Some(points.0 * points.1);
+    let run = watch::watched(py, progress, total, |cancel, done| {
+        map_job::run(&spec, jobs, cancel, done)
+    });
+    watched_result(py, run)
+}
+
 /// Panics inside the guarded boundary (for the test that no panic crosses
 /// into Python).
 #[pyfunction]
@@ -148,6 +198,8 @@ fn _tabor(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(curve, m)?)?;
     m.add_function(wrap_pyfunction!(macro_, m)?)?;
     m.add_function(wrap_pyfunction!(bradley, m)?)?;
+    m.add_function(wrap_pyfunction!(infer, m)?)?;
+    m.add_function(wrap_pyfunction!(map, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_test, m)?)?;
     Ok(())
 }

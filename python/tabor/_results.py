@@ -137,3 +137,60 @@ class BradleyResult(Result):
         super().__init__(data)
         self.rigid = BradleyValue(data["rigid"])
         self.pressurized = BradleyValue(data["pressurized"])
+
+
+class InferResult(Result):
+    """An inversion, keys named after the unknown (``gamma``, ``et`` or
+    ``t_pre``): its value (SI) ± ``gamma_error`` (numerical), ``gamma_sigma``
+    (propagated from the inputs' σ), ``dgamma_dz0`` (per m); ``gamma_dmt`` =
+    F/(2πR_s) and ``gamma_jkr`` = F/(πR_s) (J/m²); at the root ``lambda_``,
+    ``lambda_E``, ``lambda_T``, ``lambda_p``, ``regime``, ``F_c`` ±
+    ``F_c_error`` (units of πγR_s); ``force_N``, ``force_sigma_N``,
+    ``sensitivities`` (per input: ``input``, ``derivative``, ``sigma``,
+    ``contribution``), ``unknown``, ``law``, ``tolerance``, ``pull_offs``,
+    ``seconds``."""
+
+    @property
+    def value(self) -> float:
+        """The inferred value, whatever the unknown."""
+        return self._data[self._data["unknown"]]
+
+
+class MapResult(Result):
+    """A map: the axes ``x``, ``y`` (their parameters), ``xs``, ``ys`` (NumPy,
+    their values) and the grids ``F_c`` (units of πγR_s), ``F_c_error``,
+    ``lambda_``, ``warm`` (bool), ``pull_off_force_N`` (N, SI input; else
+    None), NumPy arrays indexed ``[row (y), column (x)]``, NaN (``warm``:
+    False) where a point failed or was not reached; ``requested``,
+    ``computed``, ``cancelled``, ``failures`` (``x``, ``y``, ``error``),
+    ``failure``, ``law``."""
+
+    _grids = ("lambda", "F_c", "F_c_error", "pull_off_force_N")
+
+    def __init__(self, data: Dict[str, Any]) -> None:
+        super().__init__(data)
+        self.xs = np.array(data["xs"], dtype=float)
+        self.ys = np.array(data["ys"], dtype=float)
+        for key in self._grids:
+            if data.get(key) is not None:
+                setattr(self, _attribute(key), np.array(data[key], dtype=float))
+        self.warm = np.array(data["warm"], dtype=object) == True  # noqa: E712 - None is not warm
+
+    @property
+    def shape(self) -> tuple:
+        """(len(ys), len(xs))."""
+        return (len(self.ys), len(self.xs))
+
+    def to_frame(self) -> Any:
+        """The computed points as a long ``pandas.DataFrame`` (one row a point,
+        columns as ``tabor map``'s CSV; needs pandas)."""
+        import pandas as pd
+
+        y, x = np.meshgrid(self.ys, self.xs, indexing="ij")
+        columns = {self.x_column: x.ravel(), self.y_column: y.ravel(),
+                   "F_c": self.F_c.ravel(), "F_c_error": self.F_c_error.ravel(),
+                   "lambda": self.lambda_.ravel(), "warm": self.warm.ravel()}
+        if self._data.get("pull_off_force_N") is not None:
+            columns["pull_off_force_N"] = self.pull_off_force_N.ravel()
+        frame = pd.DataFrame(columns)
+        return frame[~np.isnan(frame["F_c"])].reset_index(drop=True)
