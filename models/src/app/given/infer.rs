@@ -2,6 +2,7 @@
 //! uncertainties, already in SI units) and their resolution into an
 //! [`InferSpec`].
 
+use super::table::table_scales;
 use super::{at, law, Spelling};
 use crate::app::infer::Field;
 use crate::app::{AppError, InferSpec, Unknown, DEFAULT_NU, INFER_TOLERANCE};
@@ -76,8 +77,12 @@ impl RawInfer {
             nu: DEFAULT_NU,
         };
         let mut sigma = SiInput { nu: 0.0, ..known };
+        let table = table_scales(&law, spelling)?;
         for field in Field::ALL {
-            let given = self.get(field);
+            let mut given = self.get(field);
+            if let (Some(own), Field::Gamma | Field::Z0) = (&table, field) {
+                given = self.table_value(own, field, unknown, spelling)?;
+            }
             let name = field.name();
             if field == unknown.field() {
                 if given.is_some() {
@@ -122,5 +127,32 @@ impl RawInfer {
             spec.validate().map_err(|e| spelling.named(e))?;
         }
         Ok(spec)
+    }
+
+    /// z0 or γ (`field`) of an SI table, refusing it given or inferred.
+    ///
+    /// # Errors
+    /// [`AppError::Named`] naming the field given, or `unknown`.
+    fn table_value(
+        &self,
+        own: &super::table::TableScales,
+        field: Field,
+        unknown: Unknown,
+        spelling: &dyn Spelling,
+    ) -> Result<Option<Uncertain>, AppError> {
+        let name = field.name();
+        if self.get(field).is_some() {
+            own.refuse(name, &spelling.key(name), name)?;
+        }
+        if unknown.field() == field {
+            let what = format!("{} {}", spelling.key("unknown"), unknown.flag());
+            own.refuse(name, &what, "unknown")?;
+        }
+        let value = if field == Field::Z0 {
+            own.z0
+        } else {
+            own.gamma
+        };
+        Ok(Some(Uncertain { value, sigma: 0.0 }))
     }
 }

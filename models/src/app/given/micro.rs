@@ -1,11 +1,10 @@
 //! The micro-model parameters as given ([`RawInput`]) and their resolution
 //! into an [`Input`], a [`SweepSpec`] or the SI input alone.
 
+use super::table::table_scales;
 use super::{at, exclusive, first, law, need, Spelling};
 use crate::app::{check_points, AppError, Input, MapAxis, SweepSpec, Swept, DEFAULT_NU};
-use crate::error::readable;
 use crate::tabor::{Dimensionless, SiInput};
-use crate::traction::{AnyLaw, LawSpec};
 
 /// The physical parameters of a micro job as given, each absent unless
 /// the caller gave it (SI values already in SI units).
@@ -176,7 +175,17 @@ impl RawInput {
         } else {
             format!("(or give {} and {})", n("lambda_e"), n("rf_bar"))
         };
-        let (z0, gamma) = self.table_scales(&law, spelling)?;
+        let (z0, gamma) = match table_scales(&law, spelling)? {
+            Some(own) => {
+                for (name, given) in [("gamma", self.gamma), ("z0", self.z0)] {
+                    if given.is_some() {
+                        own.refuse(name, &n(name), name)?;
+                    }
+                }
+                (Some(own.z0), Some(own.gamma))
+            }
+            None => (self.z0, self.gamma),
+        };
         let need = |v, key| need(v, key, &why, spelling);
         let si = SiInput {
             et: need(self.et, "et")?,
@@ -190,53 +199,6 @@ impl RawInput {
         };
         let input = Input::from_si_named(si, &n).map_err(|e| spelling.named(e))?;
         Ok(input.with_law(law))
-    }
-
-    /// z0 and γ: as given, or a table's own for a table in SI units
-    /// (refusing them given too).
-    ///
-    /// # Errors
-    /// [`AppError::Named`] for an unreadable table or z0 or γ given with
-    /// an SI table.
-    fn table_scales(
-        &self,
-        law: &LawSpec,
-        spelling: &dyn Spelling,
-    ) -> Result<(Option<f64>, Option<f64>), AppError> {
-        let LawSpec::Table { .. } = law else {
-            return Ok((self.z0, self.gamma));
-        };
-        let key = spelling.key("law");
-        let table = match law.build() {
-            Ok(AnyLaw::Table(table)) => table,
-            Ok(_) => return Ok((self.z0, self.gamma)),
-            Err(e) => return Err(at("law", format!("{key} = \"{law}\": {e}"))),
-        };
-        let (Some(z0), Some(gamma)) = (table.z0(), table.gamma()) else {
-            return Ok((self.z0, self.gamma));
-        };
-        let given = [
-            (
-                "gamma",
-                self.gamma,
-                "work of separation is γ",
-                gamma,
-                "J/m²",
-            ),
-            ("z0", self.z0, "zero crossing is z0", z0, "m"),
-        ];
-        if let Some((name, _, what, value, unit)) = given.iter().find(|g| g.1.is_some()) {
-            return Err(at(
-                name,
-                format!(
-                    "{} and {key} {law} cannot be combined: the table's own {what} = {} {unit}",
-                    spelling.key(name),
-                    // Six significant digits.
-                    readable(format!("{value:.5e}").parse().unwrap_or(*value))
-                ),
-            ));
-        }
-        Ok((Some(z0), Some(gamma)))
     }
 
     /// The SI input alone (for the Tabor parameters, without a law's

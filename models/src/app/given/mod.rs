@@ -12,6 +12,7 @@
 mod infer;
 mod macro_input;
 mod micro;
+mod table;
 
 pub use infer::{RawInfer, Uncertain};
 pub use macro_input::RawMacro;

@@ -140,3 +140,42 @@ fn an_si_table_gives_z0_and_gamma_and_refuses_them_given() {
     }
     let _ = std::fs::remove_file(path);
 }
+
+#[test]
+fn an_inversion_takes_z0_and_gamma_from_an_si_table() {
+    use crate::app::infer::Field;
+    use crate::app::Unknown;
+    let path = si_table("infer", 0.3e-9, 0.05);
+    let exact = |value| Uncertain { value, sigma: 0.0 };
+    let raw = RawInfer {
+        force: Some(exact(1e-8)),
+        values: vec![(Field::Rs, exact(4e-7)), (Field::Rf, exact(2e-6))],
+        unknown: Some(Unknown::Et),
+        law: Some(format!("table:{}", path.display())),
+        tol: None,
+    };
+    let spec = raw.resolve(&Brackets, true).unwrap();
+    approx::assert_relative_eq!(spec.known.z0, 0.3e-9, max_relative = 1e-10);
+    approx::assert_relative_eq!(spec.known.gamma, 0.05, max_relative = 1e-6);
+    let inferring_gamma = RawInfer {
+        unknown: Some(Unknown::Gamma),
+        values: [vec![(Field::Et, exact(340.0))], raw.values.clone()].concat(),
+        ..raw.clone()
+    };
+    let Err(AppError::Named { parameter, message }) = inferring_gamma.resolve(&Brackets, true)
+    else {
+        panic!("not refused");
+    };
+    assert_eq!(parameter, "unknown");
+    assert!(
+        message.starts_with("<unknown> gamma and <law> table:"),
+        "{message}"
+    );
+    let z0_given = RawInfer {
+        values: [vec![(Field::Z0, exact(1e-9))], raw.values.clone()].concat(),
+        ..raw
+    };
+    let e = z0_given.resolve(&Brackets, true);
+    assert!(matches!(e, Err(AppError::Named { parameter, .. }) if parameter == "z0"));
+    let _ = std::fs::remove_file(path);
+}
