@@ -20,6 +20,20 @@ impl Spelling for Brackets {
     }
 }
 
+/// `result` is [`AppError::Named`] `parameter` with a message starting with `start`.
+fn refused<T: std::fmt::Debug>(result: Result<T, AppError>, parameter: &str, start: &str) {
+    match result {
+        Err(AppError::Named {
+            parameter: p,
+            message,
+        }) => {
+            assert_eq!(p, parameter);
+            assert!(message.starts_with(start), "{message}");
+        }
+        other => panic!("not refused naming {parameter}: {other:?}"),
+    }
+}
+
 fn graphene() -> RawInput {
     RawInput {
         et: Some(340.0),
@@ -38,13 +52,10 @@ fn conflicts_and_missing_values_name_the_parameter() {
         rf_bar: Some(100.0),
         ..graphene()
     };
-    let AppError::Named { parameter, message } = both.resolve(None, &Brackets).unwrap_err() else {
-        panic!("not named");
-    };
-    assert_eq!(parameter, "et");
-    assert!(
-        message.starts_with("<et> and <lambda_e> cannot be combined"),
-        "{message}"
+    refused(
+        both.resolve(None, &Brackets),
+        "et",
+        "<et> and <lambda_e> cannot be combined",
     );
     let missing = RawInput {
         lambda_e: Some(1.0),
@@ -127,16 +138,11 @@ fn an_si_table_gives_z0_and_gamma_and_refuses_them_given() {
             "z0",
         ),
     ] {
-        let AppError::Named { parameter, message } = given.resolve(None, &Brackets).unwrap_err()
-        else {
-            panic!("not named");
-        };
-        assert_eq!(parameter, key);
         let start = format!(
             "<{key}> and <law> table:{} cannot be combined: the table's own",
             path.display()
         );
-        assert!(message.starts_with(&start), "{message}");
+        refused(given.resolve(None, &Brackets), key, &start);
     }
     let _ = std::fs::remove_file(path);
 }
@@ -162,14 +168,10 @@ fn an_inversion_takes_z0_and_gamma_from_an_si_table() {
         values: [vec![(Field::Et, exact(340.0))], raw.values.clone()].concat(),
         ..raw.clone()
     };
-    let Err(AppError::Named { parameter, message }) = inferring_gamma.resolve(&Brackets, true)
-    else {
-        panic!("not refused");
-    };
-    assert_eq!(parameter, "unknown");
-    assert!(
-        message.starts_with("<unknown> gamma and <law> table:"),
-        "{message}"
+    refused(
+        inferring_gamma.resolve(&Brackets, true),
+        "unknown",
+        "<unknown> gamma and <law> table:",
     );
     let z0_given = RawInfer {
         values: [vec![(Field::Z0, exact(1e-9))], raw.values.clone()].concat(),
