@@ -11,5 +11,6 @@ mod map;
 mod micro;
 mod plate;
 mod plate_macro;
+mod si_table;
 mod structure;
 mod trust;
