@@ -273,3 +273,28 @@ fn the_bending_parameter_is_swept_by_name() {
     approx::assert_relative_eq!(points[0].pull_off.f_c, direct.f_c, max_relative = 1e-9);
     assert!(points[1].warm, "the second point is warm-started");
 }
+
+#[test]
+fn bending_out_of_range_is_a_parameter_error() {
+    use tabor_models::error::ModelError;
+    for bending in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+        let err = Plate::new(bending).unwrap_err();
+        assert_eq!(
+            (err.name.as_str(), err.range.as_str()),
+            (BENDING, "(0, inf)")
+        );
+        // The micro problem refuses the structure too.
+        let problem = MicroProblem::rescaled_with(
+            Lj39,
+            Plate { bending },
+            &input(1.0, 100.0),
+            DEFAULT_SPACING,
+            Scheme::Collocation,
+        );
+        assert!(
+            matches!(problem, Err(ModelError::Parameter(ref e)) if e.name == BENDING),
+            "{bending}"
+        );
+    }
+    assert!(Plate::new(0.1).is_ok());
+}

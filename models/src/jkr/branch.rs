@@ -12,6 +12,7 @@ use tabor_framework::continuation::fold::relocate_extremum;
 use tabor_framework::continuation::{Bounds, ContinuationError, Location, StepControl};
 use tabor_framework::prelude::*;
 
+use super::macro_model::MacroModel;
 use super::model::{Jkr, JkrParameters};
 use crate::error::{check_non_negative, check_open, check_positive, ModelError, ParameterError};
 use crate::tabor::check_nu;
@@ -55,11 +56,12 @@ impl MacroInput {
     }
 }
 
-/// A macro-model problem.
+/// A macro-model problem: the membrane's [`Jkr`] by default, or the
+/// plate's [`PlateFvk`](super::PlateFvk).
 #[derive(Clone, Debug)]
-pub struct MacroProblem {
-    /// The BVP (parameters `contact_radius`, `delta`, `adhesion`).
-    pub problem: BvpProblem<Jkr>,
+pub struct MacroProblem<M: MacroModel = Jkr> {
+    /// The BVP (parameters `contact_radius`, `delta`, `adhesion`, …).
+    pub problem: BvpProblem<M>,
     /// The inputs.
     pub input: MacroInput,
     /// Newton options.
@@ -115,7 +117,7 @@ pub struct MacroBranch {
     pub pull_off: MacroPullOff,
 }
 
-impl MacroProblem {
+impl MacroProblem<Jkr> {
     /// A problem on `intervals` collocation intervals (log-spaced in R̄).
     ///
     /// # Errors
@@ -146,7 +148,9 @@ impl MacroProblem {
             newton: NewtonOptions::default(),
         })
     }
+}
 
+impl<M: MacroModel> MacroProblem<M> {
     /// The solution at contact radius `a` (Δ̄ solved for), from the authors'
     /// analytic guess; `adhesion = 0` gives the non-adhesive contact.
     ///
@@ -156,17 +160,8 @@ impl MacroProblem {
         let mut problem = self.problem.clone();
         problem.set("contact_radius", a)?;
         problem.set("adhesion", adhesion)?;
-        let (rf, t) = (problem.model().inner.rf_bar, self.input.t_pre + 1e-3);
-        let ratio = (rf / a).ln();
-        let guess = move |s: f64| {
-            let r = a * (ratio * s).exp();
-            vec![
-                0.01 * (1.0 - (r / rf).powi(2)),
-                -0.02 * r / (rf * rf),
-                t * r,
-                t,
-            ]
-        };
+        let model = problem.model().inner.clone();
+        let guess = move |s: f64| model.guess(a, s);
         Ok(problem.solve(&Guess::Function(&guess), &self.newton)?)
     }
 
@@ -179,7 +174,7 @@ impl MacroProblem {
         if self.input.pressure == 0.0 {
             return Ok(0.0);
         }
-        let s = self.solve_at(1e-4 * self.problem.model().inner.rs_bar, 0.0)?;
+        let s = self.solve_at(1e-4 * self.problem.model().inner.rs_bar(), 0.0)?;
         Ok(s.parameter("delta").unwrap_or(f64::NAN))
     }
 
@@ -271,7 +266,7 @@ impl MacroProblem {
     /// # Errors
     /// As [`MacroProblem::branch`].
     pub fn branch_with_step(&self, a_max: f64, max_step: f64) -> Result<MacroBranch, ModelError> {
-        let rs_bar = self.problem.model().inner.rs_bar;
+        let rs_bar = self.problem.model().inner.rs_bar();
         let a0 = 1e-4 * rs_bar;
         let delta0 = self.delta0()?;
         let start = self.solve_at(a0, 1.0)?;
@@ -334,7 +329,7 @@ impl MacroProblem {
             delta_c: fine.solution.parameter("delta").unwrap_or(f64::NAN) - delta0,
             delta0,
             rs_bar,
-            rf_bar: problem.model().inner.rf_bar,
+            rf_bar: problem.model().inner.rf_bar(),
         };
         let position = |names: &[String], name: &str| names.iter().position(|n| n == name);
         let (Some(delta_at), Some(force_at)) = (

@@ -60,13 +60,12 @@ const ADHESION: usize = 2;
 /// Position of the force among the outputs.
 const FORCE: usize = 0;
 
-impl Jkr {
-    /// `R̄(s)` and `dR̄/ds` for contact radius `a`.
-    fn radius<D: Scalar>(&self, s: f64, a: D) -> (D, D) {
-        let log_ratio = -(a * self.rf_bar.recip()).ln();
-        let r = a * (log_ratio * s).exp();
-        (r, r * log_ratio)
-    }
+/// `R̄(s) = a (R̄_f/a)^s` and `dR̄/ds` for contact radius `a` and clamp
+/// radius `rf` (the map of the non-contact annulus onto `s ∈ [0, 1]`).
+pub(super) fn log_radius<D: Scalar>(s: f64, a: D, rf: f64) -> (D, D) {
+    let log_ratio = -(a * rf.recip()).ln();
+    let r = a * (log_ratio * s).exp();
+    (r, r * log_ratio)
 }
 
 impl Model for Jkr {
@@ -93,7 +92,7 @@ impl Model for Jkr {
     }
 
     fn rhs<D: Scalar>(&self, s: f64, y: &[D], p: &[D], dy: &mut [D]) {
-        let (r, dr) = self.radius(s, p[CONTACT_RADIUS]);
+        let (r, dr) = log_radius(s, p[CONTACT_RADIUS], self.rf_bar);
         let (dw, phi, dphi) = (y[1], y[2], y[3]);
         // One reciprocal each of Φ̄ and R̄ instead of five divisions (each a
         // division of every dual component in the Jacobian).

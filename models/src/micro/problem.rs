@@ -125,6 +125,7 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
         scheme: Scheme,
     ) -> Result<Self, ModelError> {
         d.validate()?;
+        structure.validate()?;
         check_positive("spacing", spacing)?;
         let start = MicroParameters {
             adhesion: d.lambda_e * d.lambda_e,

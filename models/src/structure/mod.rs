@@ -26,6 +26,8 @@ use std::ops::{Add, Div, Mul};
 
 use tabor_framework::{Parameter, Scalar};
 
+use crate::error::ParameterError;
+
 /// What a structure's field equations see besides the state and the load.
 #[derive(Clone, Copy, Debug)]
 pub struct Field<'a, D> {
@@ -100,6 +102,14 @@ pub trait Structure: Clone + std::fmt::Debug + Send + Sync {
     fn edge_layer(&self, own: &[f64], tension: f64) -> Option<f64> {
         let _ = (own, tension);
         None
+    }
+
+    /// Check the structure's own inputs; none by default.
+    ///
+    /// # Errors
+    /// [`ParameterError`] naming the parameter, its value and its range.
+    fn validate(&self) -> Result<(), ParameterError> {
+        Ok(())
     }
 
     /// Number of states (the length of [`Structure::state_names`]).

@@ -28,6 +28,7 @@ use std::ops::{Add, Div, Mul};
 use tabor_framework::{Parameter, Scalar};
 
 use super::{Edge, Field, Structure};
+use crate::error::{check_positive, ParameterError};
 
 /// Name of the plate's own parameter, the rescaled bending stiffness D̄.
 pub const BENDING: &str = "bending";
@@ -38,6 +39,18 @@ pub struct Plate {
     /// D̄ = D/(Et z0²) (its starting value; the model's `bending`
     /// parameter can be changed or continued by name).
     pub bending: f64,
+}
+
+impl Plate {
+    /// The plate with bending stiffness `bending`.
+    ///
+    /// # Errors
+    /// [`ParameterError`] unless `bending` is positive and finite.
+    pub fn new(bending: f64) -> Result<Self, ParameterError> {
+        let plate = Self { bending };
+        plate.validate()?;
+        Ok(plate)
+    }
 }
 
 impl Structure for Plate {
@@ -102,6 +115,11 @@ impl Structure for Plate {
 
     fn flat(&self, delta: f64, tension: f64) -> Vec<f64> {
         vec![-delta, 0.0, 0.0, 0.0, tension, 0.0]
+    }
+
+    /// `bending` = D̄ must be positive and finite.
+    fn validate(&self) -> Result<(), ParameterError> {
+        check_positive(BENDING, self.bending).map(|_| ())
     }
 
     /// The clamp's bending layer `√(D̄/N)`: outside it the plate is the
