@@ -96,7 +96,9 @@ fn without_stretching_it_is_the_closed_form_plate() {
     let (rs, rf) = (input.rs_bar(), input.rs_bar() / input.alpha);
     for bending in [0.1, 0.01] {
         let problem = plate(input, bending, 0.0, 50);
-        let exact = PlateJkr::new(rs * (2.0 * input.gamma / bending).sqrt(), input.nu).unwrap();
+        let kappa = problem.problem.model().inner.kappa(bending);
+        assert!((kappa - rs * (2.0 * input.gamma / bending).sqrt()).abs() < 1e-12 * kappa);
+        let exact = PlateJkr::new(kappa, input.nu).unwrap();
         for a in [2.0, 6.0, 10.0] {
             let state = exact.at_contact(a / rf);
             let [(f, d), (f2, d2)] = at(&problem, a);
