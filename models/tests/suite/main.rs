@@ -11,6 +11,7 @@ mod map;
 mod micro;
 mod plate;
 mod plate_macro;
+mod plate_stretch;
 mod si_table;
 mod structure;
 mod trust;
