@@ -19,6 +19,12 @@ use crate::traction::TractionLaw;
 /// cheap next to a step).
 const TARGET_ITERATIONS: usize = 7;
 
+/// Jacobian reuse of the fold and force-maximum location (the framework's
+/// default is none): the extended system's Jacobian needs nested dual
+/// numbers, and a chord step that contracts by 4 or more meets the same
+/// tolerance (1e-10) for less.
+const LOCATION_JACOBIAN_REUSE: f64 = 0.25;
+
 /// Smallest contact radius the split geometry follows.
 const MIN_CONTACT: f64 = 0.05;
 
@@ -162,6 +168,10 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
                 // branch (the case above took 31): halve the step instead.
                 max_iterations: 3 * TARGET_ITERATIONS,
                 ..self.newton.clone()
+            },
+            location: NewtonOptions {
+                jacobian_reuse: LOCATION_JACOBIAN_REUSE,
+                ..ContinuationOptions::default().location
             },
             ..Default::default()
         };
