@@ -146,6 +146,21 @@ impl Curve {
 /// few z0 of the pull-off (2e-31 of it at λ_E = 1, `morse:0.5`).
 pub const DETACHED_FORCE: f64 = 1e-12;
 
+/// Whether `points` went past their largest force to one below
+/// [`DETACHED_FORCE`] of it at the end.
+fn detached(points: &[CurvePoint]) -> bool {
+    let force = |p: &CurvePoint| p.f.abs();
+    let Some(peak) =
+        (0..points.len()).max_by(|&i, &j| force(&points[i]).total_cmp(&force(&points[j])))
+    else {
+        return false;
+    };
+    let largest = force(&points[peak]);
+    peak + 1 < points.len()
+        && largest > 0.0
+        && force(&points[points.len() - 1]) <= DETACHED_FORCE * largest
+}
+
 /// Smallest `h_max` accepted, exclusive: the branch starts at `H = −0.2`.
 pub const H_MAX_ABOVE: f64 = -0.2;
 
@@ -231,23 +246,8 @@ pub fn curve(
         .collect();
     let steps = branch.points.len().saturating_sub(1);
     let ended = match (failed, branch.stop.clone()) {
-        (Some(reason), _) => {
-            // The largest force, and whether the branch went past it to a
-            // force that has vanished.
-            let peak =
-                (0..points.len()).max_by(|&i, &j| points[i].f.abs().total_cmp(&points[j].f.abs()));
-            let vanished = |p: &CurvePoint, largest: f64| {
-                largest > 0.0 && p.f.abs() <= DETACHED_FORCE * largest
-            };
-            match (peak, points.last()) {
-                (Some(i), Some(last))
-                    if i + 1 < points.len() && vanished(last, points[i].f.abs()) =>
-                {
-                    Ended::Detached
-                }
-                _ => Ended::Failed(reason),
-            }
-        }
+        (Some(_), _) if detached(&points) => Ended::Detached,
+        (Some(reason), _) => Ended::Failed(reason),
         (None, Some(StopReason::ParameterBound)) if direction == Direction::Decreasing => {
             Ended::ReachedStart
         }
