@@ -188,9 +188,69 @@ fn micro_pull_off(c: &mut Criterion) {
     group.finish();
 }
 
+/// Issue #17's targets: a plate pull-off in the transition regime
+/// (λ_E = 1, 𝓡_f = 100, D̄ = 0.1 and 1: κ̂ = 4.5 and 1.4) under 50 ms, and
+/// a plate sweep point at most 3× a membrane one (the same 11-point λ_E
+/// sweep, 10⁻² … 10², on both structures).
+fn micro_plate_pull_off(c: &mut Criterion) {
+    use tabor_models::micro::{sweep, sweep_with, MicroProblem, DEFAULT_SPACING};
+    use tabor_models::structure::Plate;
+    use tabor_models::tabor::Dimensionless;
+    let input = |lambda_e: f64| Dimensionless {
+        lambda_e,
+        lambda_t: f64::INFINITY,
+        lambda_p: f64::INFINITY,
+        rf_bar: 100.0,
+        nu: 0.165,
+    };
+    let mut group = c.benchmark_group("micro_plate_pull_off");
+    group.sample_size(10);
+    for bending in [0.1, 1.0] {
+        group.bench_function(format!("lambda_e_1_d_bar_{bending}"), |b| {
+            b.iter(|| {
+                MicroProblem::rescaled_with(
+                    Lj39,
+                    Plate { bending },
+                    &input(1.0),
+                    DEFAULT_SPACING,
+                    Scheme::Collocation,
+                )
+                .unwrap()
+                .pull_off(&mut ())
+                .unwrap()
+            })
+        });
+    }
+    let inputs: Vec<Dimensionless> = (0..11)
+        .map(|i| input(10f64.powf(-2.0 + 4.0 * i as f64 / 10.0)))
+        .collect();
+    group.bench_function("sweep_11_points_membrane", |b| {
+        b.iter(|| {
+            sweep(&Lj39, &inputs, DEFAULT_SPACING, Scheme::Collocation, |_| {
+                true
+            })
+            .unwrap()
+        })
+    });
+    group.bench_function("sweep_11_points_plate_d_bar_0.1", |b| {
+        b.iter(|| {
+            sweep_with(
+                &Lj39,
+                &Plate { bending: 0.1 },
+                &inputs,
+                DEFAULT_SPACING,
+                Scheme::Collocation,
+                |_| true,
+            )
+            .unwrap()
+        })
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = newton_pieces, bratu_arclength, macro_curve, micro_pull_off
+    targets = newton_pieces, bratu_arclength, macro_curve, micro_pull_off, micro_plate_pull_off
 }
 criterion_main!(benches);
