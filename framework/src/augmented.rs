@@ -5,11 +5,16 @@
 //! so `I_j = Q_j(b)` is integrated to the order of the discretisation. A
 //! prescribed output `o_i = v_i` adds the row `o_i − v_i = 0` and a parameter
 //! named like the output that holds `v_i` (so it can be continued), and it
-//! needs one more free parameter. The solvers only ever see this wrapper, so a
-//! model with no integrals and no prescribed outputs passes through unchanged.
+//! needs one more free parameter. The wrapper also holds the problem's
+//! domain (which the model only suggests) and adds a declared singular term
+//! `S y / (x − a)` (see [`crate::singular`]). The solvers only ever see this
+//! wrapper, so a model with no integrals, no prescribed outputs and no
+//! singular term passes through unchanged.
 
+use crate::error::SetupError;
 use crate::model::{Model, Parameter};
 use crate::scalar::Scalar;
+use crate::singular::SingularTerm;
 
 /// A model with integrals as extra states and prescribed outputs as extra rows.
 #[derive(Clone, Debug)]
@@ -18,15 +23,34 @@ pub struct Augmented<M> {
     pub inner: M,
     /// Indices into `inner.outputs()` of the prescribed outputs, in order.
     pub prescribed: Vec<usize>,
+    /// The interval the problem is posed on.
+    domain: (f64, f64),
+    /// The model's singular term at the left end of `domain`, if it declares one.
+    singular: Option<SingularTerm>,
 }
 
 impl<M: Model> Augmented<M> {
-    /// Wrap a model with no output prescribed.
-    pub fn new(inner: M) -> Self {
-        Self {
+    /// Wrap a model posed on `domain`, with no output prescribed.
+    ///
+    /// # Errors
+    /// [`SetupError::SingularTerm`] if the model's singular term is malformed
+    /// or has no limit at the left end.
+    pub fn new(inner: M, domain: (f64, f64)) -> Result<Self, SetupError> {
+        let singular = inner
+            .singular_term()
+            .map(|s| SingularTerm::new(s, inner.states(), domain.0))
+            .transpose()?;
+        Ok(Self {
             inner,
             prescribed: Vec::new(),
-        }
+            domain,
+            singular,
+        })
+    }
+
+    /// The singular term, if the model declares one.
+    pub fn singular(&self) -> Option<&SingularTerm> {
+        self.singular.as_ref()
     }
 
     /// Number of parameters of the inner model.
@@ -56,7 +80,7 @@ impl<M: Model> Model for Augmented<M> {
     }
 
     fn domain(&self) -> (f64, f64) {
-        self.inner.domain()
+        self.domain
     }
 
     fn parameters(&self) -> Vec<Parameter> {
@@ -78,6 +102,9 @@ impl<M: Model> Model for Augmented<M> {
         let m = self.inner.states();
         let (f, q) = dy.split_at_mut(m);
         self.inner.rhs_and_integrand(x, &y[..m], p, f, q);
+        if let Some(term) = &self.singular {
+            term.apply(x, y, f);
+        }
     }
 
     fn boundary<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], r: &mut [D]) {

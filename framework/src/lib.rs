@@ -41,6 +41,7 @@ pub mod observe;
 
 pub mod problem;
 pub mod scalar;
+pub mod singular;
 #[cfg(feature = "testing")]
 pub mod testing;
 mod unroll;

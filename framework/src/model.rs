@@ -24,8 +24,12 @@
 //! nodes), and the model returns the limit there (e.g. `y'' + y'/x → 2 y''`).
 //! This keeps the framework free of a special singular-term matrix (bvp4c's
 //! `S`), works for nonlinear singular terms (`w'²/x²`) that `S y / x` cannot
-//! express, and costs the model one `if x == 0.0` branch. The finite-difference
-//! (box) scheme never evaluates `f` at a node, so it needs no limit at all.
+//! express, and costs the model one `if x == 0.0` branch. A linear singular
+//! term can instead be declared as scipy's matrix `S`
+//! ([`Model::singular_term`]), and the framework derives the limit. The
+//! box and Gauss schemes never evaluate `f` at a node, but error estimates
+//! and the transfer of a guess between meshes do, so the limit (or `S`) is
+//! needed with every scheme.
 
 use crate::scalar::Scalar;
 
@@ -57,7 +61,9 @@ pub trait Model {
     /// Number of first-order states `m`.
     fn states(&self) -> usize;
 
-    /// The interval `[a, b]` on which the equations hold.
+    /// The interval `[a, b]` the model suggests. `BvpProblem::new` checks
+    /// that the mesh spans it; `BvpProblem::on_mesh` poses the problem on the
+    /// mesh's interval instead.
     fn domain(&self) -> (f64, f64);
 
     /// All parameters with their starting values. Their order is the order
@@ -71,8 +77,21 @@ pub trait Model {
     }
 
     /// The right-hand side `dy = f(x, y, p)`. At a singular end point, return
-    /// the regular limit (see the module docs).
+    /// the regular limit (see the module docs), unless the singular term is
+    /// declared by [`Model::singular_term`]: then return only the regular
+    /// part `f`, at `x = a` too.
     fn rhs<D: Scalar>(&self, x: f64, y: &[D], p: &[D], dy: &mut [D]);
+
+    /// scipy's singular term: the `m × m` matrix `S` (row-major) of
+    /// `y' = S y / (x − a) + f(x, y, p)`, singular at the left end `a` of the
+    /// problem's domain. The framework adds `S y / (x − a)` to what
+    /// [`Model::rhs`] returns and uses `y'(a) = (I − S)⁻¹ f(a, y(a), p)` at
+    /// `a`; the boundary rows must imply the regularity condition
+    /// `S y(a) = 0` (a solve that ends without it is refused). Integral
+    /// states are not affected. Default: none.
+    fn singular_term(&self) -> Option<Vec<f64>> {
+        None
+    }
 
     /// How many leading states `rhs` (and `integrand`) read. The states after
     /// them — accumulators such as running integrals — feed nothing, so

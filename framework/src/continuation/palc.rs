@@ -84,7 +84,10 @@ impl Palc {
         run.active.push(run.lambda);
         let m = problem.model().states();
         run.weights = weights(&problem.mesh, m, run.active.len(), options.theta);
-        let result = self.follow(&mut run, start, observer);
+        let kept = run.problem.solver.clone();
+        let result = kept.with(options.newton.linear_algebra, |solver| {
+            self.follow(&mut run, start, observer, solver)
+        });
         observer.on_finish(&run.branch);
         match result {
             Ok(()) => Ok(run.branch),
@@ -97,11 +100,11 @@ impl Palc {
         run: &mut Run<'_, M>,
         start: &Solution,
         observer: &mut O,
+        solver: &mut LinearSolver,
     ) -> Result<(), (ContinuationFailure, f64)> {
         let options = run.options;
         let active = run.active.clone();
         let adapt = options.mesh.enabled;
-        let mut solver = LinearSolver::new(options.newton.linear_algebra);
         let mut u = run.problem.unknowns(&start.values, &active);
         let sign = if options.direction == Direction::Increasing {
             1.0
@@ -111,7 +114,7 @@ impl Palc {
         let mut e_lambda = vec![0.0; u.len()];
         e_lambda[u.len() - 1] = sign;
         let system = run.problem.discretised(&active);
-        let mut tau = tangent(&system, &u, &e_lambda, &run.weights, &mut solver)
+        let mut tau = tangent(&system, &u, &e_lambda, &run.weights, solver)
             .map_err(|e| (ContinuationFailure::NoTangent(e), 0.0))?;
         let fail = |e: ContinuationFailure| (e, 0.0);
         // The estimate at `u` on the current mesh (adaptation on).
@@ -119,9 +122,7 @@ impl Palc {
         if adapt {
             estimate = run.estimate(&u).map_err(fail)?;
             if worst(&estimate).1 > options.mesh.tolerance {
-                let moved = run
-                    .remeshed(&u, &tau, &[&estimate], &mut solver)
-                    .map_err(fail)?;
+                let moved = run.remeshed(&u, &tau, &[&estimate], solver).map_err(fail)?;
                 (u, tau, estimate) = (moved.u, moved.tau, moved.estimate);
             }
         }
@@ -153,7 +154,7 @@ impl Palc {
                 direction: &direction,
                 ds,
             };
-            let corrected = newton::solve(&corrector, predicted, &options.newton, &mut solver);
+            let corrected = newton::solve(&corrector, predicted, &options.newton, solver);
             let (u_new, iterations) = match corrected {
                 Ok(report) => (report.last_iterate.clone(), report.iterations),
                 Err(e) => {
@@ -166,8 +167,8 @@ impl Palc {
             };
             // The corrector's last factorisation is the bordered matrix at an
             // iterate near u_new; a fresh one only if that solve fails.
-            let tau_new = match factored_tangent(&corrector, &u_new, &solver, &run.weights)
-                .or_else(|_| tangent(&system, &u_new, &direction, &run.weights, &mut solver))
+            let tau_new = match factored_tangent(&corrector, &u_new, solver, &run.weights)
+                .or_else(|_| tangent(&system, &u_new, &direction, &run.weights, solver))
             {
                 Ok(t) => t,
                 Err(e) => return Err((ContinuationFailure::NoTangent(e), ds)),
@@ -208,7 +209,7 @@ impl Palc {
                     continue;
                 }
                 let moved = run
-                    .remeshed(&u, &tau, &[&estimate, &estimate_new], &mut solver)
+                    .remeshed(&u, &tau, &[&estimate, &estimate_new], solver)
                     .map_err(|e| (e, ds))?;
                 (u, tau, estimate) = (moved.u, moved.tau, moved.estimate);
                 slopes = run.output_slopes(&u, &tau);
@@ -243,8 +244,7 @@ impl Palc {
                                 slope: new_slopes[j],
                             },
                         ];
-                        let special =
-                            run.extremum_in(&system, &mut solver, (name, j), index, ends, ds);
+                        let special = run.extremum_in(&system, solver, (name, j), index, ends, ds);
                         observer.on_special(&special);
                         run.branch.specials.push(special);
                     }

@@ -139,6 +139,12 @@ pub enum SetupError {
     /// A mesh problem.
     #[error(transparent)]
     Mesh(#[from] MeshError),
+    /// The model's singular term `S` cannot be used.
+    #[error("singular term: {reason}")]
+    SingularTerm {
+        /// Why, with the numbers.
+        reason: String,
+    },
 }
 
 fn prescribed_rows(prescribed: usize) -> String {
@@ -175,4 +181,14 @@ pub enum SolveError {
     /// Newton failed.
     #[error(transparent)]
     Newton(#[from] NewtonError),
+    /// Newton converged to a solution that violates the regularity
+    /// condition `S y(a) = 0` of the model's singular term: the boundary
+    /// rows do not imply it, and `y` is not regular at `a`.
+    #[error("the solution violates the regularity condition S y(a) = 0 of the singular term: max |S y(a)| / (1 + max |y(a)|) = {violation:.3e} (allowed {allowed:.1e}); the boundary rows at a must imply S y(a) = 0")]
+    Irregular {
+        /// `max |S y(a)| / (1 + max |y(a)|)`.
+        violation: f64,
+        /// The largest violation accepted.
+        allowed: f64,
+    },
 }

@@ -4,6 +4,7 @@
 //! ([`BvpProblem::solve_adaptive`]).
 
 mod adaptive;
+mod cache;
 mod solution;
 mod system;
 
@@ -11,12 +12,13 @@ pub use adaptive::{AdaptiveError, Refined};
 pub use solution::Solution;
 pub use system::Discretised;
 
+pub(crate) use cache::SolverCache;
+
 use crate::augmented::Augmented;
 use crate::discretise::{gauss, Interpolant, Nodal, Scheme, GAUSS_POINTS};
 use crate::error::{MeshError, SetupError, SolveError};
 use crate::jacobian::with_rhs_derivatives;
 use crate::jacobian::Assembly;
-use crate::linalg::LinearSolver;
 use crate::mesh::Mesh;
 use crate::model::Model;
 use crate::newton::{self, NewtonOptions};
@@ -32,6 +34,8 @@ pub struct BvpProblem<M: Model> {
     pub scheme: Scheme,
     /// The mesh.
     pub mesh: Mesh,
+    /// The linear solver kept between solves and continuation runs (see `cache`).
+    pub(crate) solver: SolverCache,
 }
 
 /// Where a solve starts.
@@ -49,18 +53,8 @@ impl<M: Model> BvpProblem<M> {
     ///
     /// # Errors
     /// [`SetupError::Mesh`] if the mesh does not span the model's domain,
-    /// [`SetupError::OutOfRange`] for a Gauss scheme with a number of points
-    /// outside [`GAUSS_POINTS`].
+    /// and the errors of [`BvpProblem::on_mesh`].
     pub fn new(model: M, scheme: Scheme, mesh: Mesh) -> Result<Self, SetupError> {
-        if let Scheme::Gauss { points } = scheme {
-            if !(GAUSS_POINTS.0..=GAUSS_POINTS.1).contains(&points) {
-                return Err(SetupError::OutOfRange {
-                    name: "Gauss collocation points".to_string(),
-                    value: points as f64,
-                    range: format!("{} ..= {}", GAUSS_POINTS.0, GAUSS_POINTS.1),
-                });
-            }
-        }
         let (a, b) = model.domain();
         let (mesh_a, mesh_b) = mesh.domain();
         let tol = 1e-12 * (b - a).abs().max(1.0);
@@ -73,7 +67,28 @@ impl<M: Model> BvpProblem<M> {
             }
             .into());
         }
-        let model = Augmented::new(model);
+        Self::on_mesh(model, scheme, mesh)
+    }
+
+    /// A problem posed on the mesh's interval, whatever the model's
+    /// [`Model::domain`] suggests (the same equations on another interval
+    /// need no wrapper model). A singular term sits at the mesh's first node.
+    ///
+    /// # Errors
+    /// [`SetupError::OutOfRange`] for a Gauss scheme with a number of points
+    /// outside [`GAUSS_POINTS`], [`SetupError::SingularTerm`] for a singular
+    /// term that cannot be used.
+    pub fn on_mesh(model: M, scheme: Scheme, mesh: Mesh) -> Result<Self, SetupError> {
+        if let Scheme::Gauss { points } = scheme {
+            if !(GAUSS_POINTS.0..=GAUSS_POINTS.1).contains(&points) {
+                return Err(SetupError::OutOfRange {
+                    name: "Gauss collocation points".to_string(),
+                    value: points as f64,
+                    range: format!("{} ..= {}", GAUSS_POINTS.0, GAUSS_POINTS.1),
+                });
+            }
+        }
+        let model = Augmented::new(model, mesh.domain())?;
         let params = model.parameters();
         Ok(Self {
             names: params.iter().map(|p| p.name.clone()).collect(),
@@ -82,6 +97,7 @@ impl<M: Model> BvpProblem<M> {
             free: Vec::new(),
             scheme,
             mesh,
+            solver: SolverCache::default(),
         })
     }
 
@@ -312,22 +328,36 @@ impl<M: Model> BvpProblem<M> {
         u
     }
 
-    /// Solve by damped Newton from `guess`.
+    /// Solve by damped Newton from `guess`. The linear solver, with its
+    /// analysis of the Jacobian's layout, is kept for the next solve of this
+    /// problem (or of a clone); a change of layout is re-analysed.
     ///
     /// # Errors
     /// [`SolveError::Setup`] for an inconsistent set-up, [`SolveError::Newton`]
-    /// (with the report and last iterate) if Newton fails.
+    /// (with the report and last iterate) if Newton fails,
+    /// [`SolveError::Irregular`] if the model declares a singular term and
+    /// the solution violates `S y(a) = 0`.
     pub fn solve(&self, guess: &Guess, options: &NewtonOptions) -> Result<Solution, SolveError> {
         self.check()?;
         options.validate()?;
         let values = self.nodal_values(guess)?;
         let u0 = self.unknowns(&values, &self.free);
         let system = self.discretised(&self.free);
-        let mut solver = LinearSolver::new(options.linear_algebra);
-        let report = newton::solve(&system, u0, options, &mut solver)?;
+        let report = self.solver.with(options.linear_algebra, |solver| {
+            newton::solve(&system, u0, options, solver)
+        })?;
         let mut solution = self.solution_from(&report.last_iterate, &self.free);
         solution.newton_iterations = report.iterations;
         solution.newton_residual = report.residual_norms.last().copied().unwrap_or(f64::NAN);
+        if let Some(term) = self.model.singular() {
+            // Boundary rows that imply `S y(a) = 0` meet it to the residual
+            // tolerance; an O(1) violation means they do not.
+            let allowed = 1e3 * options.residual_tolerance;
+            let violation = term.regularity_violation(&solution.values);
+            if violation > allowed || violation.is_nan() {
+                return Err(SolveError::Irregular { violation, allowed });
+            }
+        }
         Ok(solution)
     }
 
