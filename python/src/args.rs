@@ -74,6 +74,11 @@ impl Keywords {
             p: g("p"),
             nu: g("nu"),
             law: law.map(str::to_string),
+            bending_stiffness: g("bending_stiffness"),
+            thickness: g("thickness"),
+            young: g("young"),
+            d_bar: g("d_bar"),
+            lambda_d: g("lambda_d"),
         }
     }
 

@@ -58,6 +58,7 @@ pub fn spec(
         unknown: Some(unknown),
         law: law.map(str::to_string),
         tol,
+        bending_stiffness: kw.get("bending_stiffness"),
     };
     Ok(raw.resolve(&Keyword, true)?)
 }

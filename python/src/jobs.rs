@@ -120,6 +120,8 @@ pub fn sweep(
     text(&json!({
         "parameter": spec.parameter.name(),
         "law": spec.law,
+        "structure": spec.structure.name(),
+        "D_bar": spec.structure.d_bar(),
         "rows": outcome.rows,
         "requested": outcome.requested,
         "cancelled": outcome.cancelled,
@@ -149,6 +151,8 @@ pub fn curve(
         "steps": curve.steps,
         "h_max": h_max,
         "law": input.law,
+        "structure": input.structure.name(),
+        "D_bar": input.structure.d_bar(),
         "failure": failure,
     }))
 }

@@ -56,6 +56,9 @@ def pull_off(
     et: Optional[float] = None, gamma: Optional[float] = None, rs: Optional[float] = None,
     rf: Optional[float] = None, z0: Optional[float] = None,
     t_pre: Optional[float] = None, p: Optional[float] = None, nu: Optional[float] = None,
+    bending_stiffness: Optional[float] = None, thickness: Optional[float] = None,
+    young: Optional[float] = None, d_bar: Optional[float] = None,
+    lambda_d: Optional[float] = None,
     law: Optional[str] = None, tol: Optional[float] = None,
 ) -> PullOffResult:
     """Pull-off force F_c = max F of the micro model (4.8)–(4.13).
@@ -90,7 +93,9 @@ def pull_off(
     1.6...
     """
     params = _micro(lambda_e=lambda_e, rf_bar=rf_bar, lambda_t=lambda_t, lambda_p=lambda_p,
-                    et=et, gamma=gamma, rs=rs, rf=rf, z0=z0, t_pre=t_pre, p=p, nu=nu)
+                    et=et, gamma=gamma, rs=rs, rf=rf, z0=z0, t_pre=t_pre, p=p, nu=nu,
+                    bending_stiffness=bending_stiffness, thickness=thickness, young=young,
+                    d_bar=d_bar, lambda_d=lambda_d)
     return PullOffResult(json.loads(_tabor.pull_off(params, law, tol)))
 
 
@@ -104,6 +109,9 @@ def sweep(
     et: Optional[float] = None, gamma: Optional[float] = None, rs: Optional[float] = None,
     rf: Optional[float] = None, z0: Optional[float] = None,
     t_pre: Optional[float] = None, p: Optional[float] = None, nu: Optional[float] = None,
+    bending_stiffness: Optional[float] = None, thickness: Optional[float] = None,
+    young: Optional[float] = None, d_bar: Optional[float] = None,
+    lambda_d: Optional[float] = None,
     law: Optional[str] = None, jobs: Optional[int] = None,
     progress: Optional[Progress] = None,
 ) -> SweepResult:
@@ -141,7 +149,9 @@ def sweep(
         current points; ``.partial`` holds the rows computed.
     """
     params = _micro(lambda_e=lambda_e, rf_bar=rf_bar, lambda_t=lambda_t, lambda_p=lambda_p,
-                    et=et, gamma=gamma, rs=rs, rf=rf, z0=z0, t_pre=t_pre, p=p, nu=nu)
+                    et=et, gamma=gamma, rs=rs, rf=rf, z0=z0, t_pre=t_pre, p=p, nu=nu,
+                    bending_stiffness=bending_stiffness, thickness=thickness, young=young,
+                    d_bar=d_bar, lambda_d=lambda_d)
     values = [float(v) for v in values]
     text, stopped = _tabor.sweep(parameter, values, params, law, jobs, progress)
     result = SweepResult(json.loads(text))
@@ -157,6 +167,9 @@ def curve(
     et: Optional[float] = None, gamma: Optional[float] = None, rs: Optional[float] = None,
     rf: Optional[float] = None, z0: Optional[float] = None,
     t_pre: Optional[float] = None, p: Optional[float] = None, nu: Optional[float] = None,
+    bending_stiffness: Optional[float] = None, thickness: Optional[float] = None,
+    young: Optional[float] = None, d_bar: Optional[float] = None,
+    lambda_d: Optional[float] = None,
     law: Optional[str] = None, tol: Optional[float] = None, h_max: Optional[float] = None,
     progress: Optional[Progress] = None,
 ) -> CurveResult:
@@ -187,7 +200,9 @@ def curve(
         Ctrl-C, with the points so far as ``.partial``.
     """
     params = _micro(lambda_e=lambda_e, rf_bar=rf_bar, lambda_t=lambda_t, lambda_p=lambda_p,
-                    et=et, gamma=gamma, rs=rs, rf=rf, z0=z0, t_pre=t_pre, p=p, nu=nu)
+                    et=et, gamma=gamma, rs=rs, rf=rf, z0=z0, t_pre=t_pre, p=p, nu=nu,
+                    bending_stiffness=bending_stiffness, thickness=thickness, young=young,
+                    d_bar=d_bar, lambda_d=lambda_d)
     text, stopped = _tabor.curve(params, law, tol, h_max, progress)
     result = CurveResult(json.loads(text))
     _raise_stopped(result, stopped)
@@ -236,6 +251,9 @@ def bradley(
     et: Optional[float] = None, gamma: Optional[float] = None, rs: Optional[float] = None,
     rf: Optional[float] = None, z0: Optional[float] = None,
     t_pre: Optional[float] = None, p: Optional[float] = None, nu: Optional[float] = None,
+    bending_stiffness: Optional[float] = None, thickness: Optional[float] = None,
+    young: Optional[float] = None, d_bar: Optional[float] = None,
+    lambda_d: Optional[float] = None,
     law: Optional[str] = None, h_max: float = 5.0, points: int = 521,
 ) -> BradleyResult:
     """The rigid membrane's pull-off over the same hole and the pressurized
@@ -256,7 +274,9 @@ def bradley(
         ``pressurized.F_c``, ``W_c``; columns ``H``, ``F_rigid``, ``F_pressurized``.
     """
     params = _micro(lambda_e=lambda_e, rf_bar=rf_bar, lambda_t=lambda_t, lambda_p=lambda_p,
-                    et=et, gamma=gamma, rs=rs, rf=rf, z0=z0, t_pre=t_pre, p=p, nu=nu)
+                    et=et, gamma=gamma, rs=rs, rf=rf, z0=z0, t_pre=t_pre, p=p, nu=nu,
+                    bending_stiffness=bending_stiffness, thickness=thickness, young=young,
+                    d_bar=d_bar, lambda_d=lambda_d)
     return BradleyResult(json.loads(_tabor.bradley(params, law, h_max, points)))
 
 

@@ -25,6 +25,20 @@ _MICRO_DOC = """
         Pretension T_pre (N/m) and pressure p (Pa), default 0 (SI input only).
     nu : float, optional
         Poisson ratio in (−1, 0.5), default 0.165 (graphene).
+    bending_stiffness : float, optional
+        A Föppl–von Kármán plate instead of the membrane: its bending
+        stiffness D (N·m, SI input; graphene's measured 1.4 eV = 2.243e-19).
+        At most one of ``bending_stiffness``, ``thickness``, ``d_bar``,
+        ``lambda_d``; none: the membrane.
+    thickness, young : float, optional
+        A plate of thickness t (m) and Young's modulus E (Pa) instead (SI
+        input): D = E t³/12(1 − ν²), Et = E t (``et`` may be omitted; given,
+        it must equal E t).
+    d_bar : float, optional
+        A plate of rescaled bending stiffness D̄ = D/(Et z0²) > 0 instead.
+    lambda_d : float, optional
+        A plate of bending Tabor parameter λ_D = γR_s²/D = λ_E²/D̄ > 0
+        instead (held fixed along a sweep of λ_T or λ_p; not with a λ_E sweep).
     law : str, optional
         Traction law: ``"lj-3-9"`` (default, eq. 2.3), ``"lj:N,M"``
         (Lennard-Jones N–M), ``"morse:RANGE"``, ``"rydberg:RANGE"`` (ranges

@@ -16,6 +16,7 @@ def infer(
     et: Optional[float] = None, gamma: Optional[float] = None, rs: Optional[float] = None,
     rf: Optional[float] = None, z0: Optional[float] = None,
     t_pre: Optional[float] = None, p: Optional[float] = None, nu: Optional[float] = None,
+    bending_stiffness: Optional[float] = None,
     force_sigma: Optional[float] = None, et_sigma: Optional[float] = None,
     gamma_sigma: Optional[float] = None, rs_sigma: Optional[float] = None,
     rf_sigma: Optional[float] = None, z0_sigma: Optional[float] = None,
@@ -42,6 +43,9 @@ def infer(
         Pretension T_pre (N/m) and pressure p (Pa), default 0.
     nu : float, optional
         Poisson ratio, default 0.165.
+    bending_stiffness : float, optional
+        A plate's bending stiffness D (N·m, exact; graphene's measured
+        1.4 eV = 2.243e-19); omitted: the membrane.
     force_sigma, et_sigma, gamma_sigma, rs_sigma, rf_sigma, z0_sigma, t_pre_sigma, p_sigma, nu_sigma : float, optional
         Standard uncertainties of the values given (same units, default 0:
         exact), propagated linearly into ``<unknown>_sigma``.
@@ -73,7 +77,7 @@ def infer(
                     nu=nu, force_sigma=force_sigma, et_sigma=et_sigma,
                     gamma_sigma=gamma_sigma, rs_sigma=rs_sigma, rf_sigma=rf_sigma,
                     z0_sigma=z0_sigma, t_pre_sigma=t_pre_sigma, p_sigma=p_sigma,
-                    nu_sigma=nu_sigma)
+                    nu_sigma=nu_sigma, bending_stiffness=bending_stiffness)
     text, stopped = _tabor.infer(params, unknown, law, tol)
     if stopped is not None:
         raise stopped
@@ -91,6 +95,9 @@ def map(  # noqa: A001 - tabor.map, as the command line's `tabor map`
     et: Optional[float] = None, gamma: Optional[float] = None, rs: Optional[float] = None,
     rf: Optional[float] = None, z0: Optional[float] = None,
     t_pre: Optional[float] = None, p: Optional[float] = None, nu: Optional[float] = None,
+    bending_stiffness: Optional[float] = None, thickness: Optional[float] = None,
+    young: Optional[float] = None, d_bar: Optional[float] = None,
+    lambda_d: Optional[float] = None,
     law: Optional[str] = None, jobs: Optional[int] = None,
     progress: Optional[Progress] = None,
 ) -> MapResult:
@@ -137,7 +144,9 @@ def map(  # noqa: A001 - tabor.map, as the command line's `tabor map`
         current point; ``.partial`` holds the finished rows.
     """
     params = _micro(lambda_e=lambda_e, rf_bar=rf_bar, lambda_t=lambda_t, lambda_p=lambda_p,
-                    et=et, gamma=gamma, rs=rs, rf=rf, z0=z0, t_pre=t_pre, p=p, nu=nu)
+                    et=et, gamma=gamma, rs=rs, rf=rf, z0=z0, t_pre=t_pre, p=p, nu=nu,
+                    bending_stiffness=bending_stiffness, thickness=thickness, young=young,
+                    d_bar=d_bar, lambda_d=lambda_d)
     nx, ny = points
     text, stopped = _tabor.map(x, (float(x_range[0]), float(x_range[1])), y,
                                (float(y_range[0]), float(y_range[1])), (int(nx), int(ny)),

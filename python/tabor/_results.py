@@ -69,9 +69,12 @@ class PullOffResult(Result):
     ``Delta_c`` (units of z0), ``A_c`` (contact radius, units of
     √(z0 R_s)), ``lambda_``, ``lambda_E``, ``lambda_T``,
     ``lambda_p`` (None when infinite), ``kind``, ``regime``, ``law``,
-    ``tolerance``, ``mesh_points``; for SI input ``pull_off_force_N``,
-    ``pull_off_displacement_m``, ``max_slope``, ``max_strain``,
-    ``contact_over_rs`` and ``warnings``."""
+    ``tolerance``, ``mesh_points``; ``structure`` (``"membrane"`` or
+    ``"plate"``), ``lambda_D`` and ``D_bar`` (None for a membrane; a plate's
+    ``lambda_`` is the combined λ with bending); for SI input
+    ``pull_off_force_N``, ``pull_off_displacement_m``, ``max_slope``,
+    ``max_strain``, ``contact_over_rs``, ``warnings`` and a plate's
+    ``bending_stiffness_N_m``."""
 
 
 class TaborParameters(Result):

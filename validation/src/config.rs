@@ -11,7 +11,7 @@ use tabor_models::app::{Input, Swept};
 use crate::exit::JobError;
 use crate::jobs::{pulloff, sweep};
 use crate::naming::Naming;
-use crate::units::{quantity, LENGTH, PRESSURE, TENSION};
+use crate::units::{quantity, BENDING, LENGTH, MODULUS, PRESSURE, TENSION};
 use tabor_models::app::given::RawInput;
 
 /// The commented template printed by `tabor example-config`.
@@ -35,6 +35,11 @@ law = "lj-3-9"        # traction law (optional): lj-3-9, lj:N,M, morse:RANGE,
 #                     # gamma line); values may carry an uncertainty,
 #                     # et = "340 ± 20 N/m", z0 = "1 ± 5% nm"
 # unknown = "gamma"   # or "et", "t-pre" (that key then omitted, gamma given)
+
+# bending_stiffness = "1.4 eV"  # a plate instead of the membrane (N m, J, eV;
+#                     # graphene's measured value); or thickness = "0.335 nm"
+#                     # with young = "1 TPa" (D = E t^3/12(1-nu^2), Et = E t),
+#                     # or dimensionless d_bar = D/(Et z0^2), lambda_d = gamma Rs^2/D
 
 # lambda_e = 10.0     # dimensionless input instead of the block above
 # rf_bar = 100.0
@@ -68,6 +73,16 @@ pub struct Config {
     rf_bar: Option<f64>,
     law: Option<String>,
     tol: Option<f64>,
+    /// A plate's bending stiffness (`"1.4 eV"`, `"2.2e-19 N m"`).
+    bending_stiffness: Option<Quantity>,
+    /// A plate's thickness, with `young`.
+    thickness: Option<Quantity>,
+    /// Young's modulus, with `thickness`.
+    young: Option<Quantity>,
+    /// A plate's D̄ = D/(Et z0²).
+    d_bar: Option<f64>,
+    /// A plate's λ_D = γR_s²/D.
+    lambda_d: Option<f64>,
     /// A measured pull-off force (`"279.6 nN"`): the file is an inversion.
     force: Option<Quantity>,
     /// What the inversion infers (`gamma`, `et`, `t-pre`).
@@ -193,6 +208,11 @@ impl Config {
             p: q(&self.p, "p", PRESSURE)?,
             nu: self.nu,
             law: self.law.clone(),
+            bending_stiffness: q(&self.bending_stiffness, "bending_stiffness", BENDING)?,
+            thickness: q(&self.thickness, "thickness", LENGTH)?,
+            young: q(&self.young, "young", MODULUS)?,
+            d_bar: self.d_bar,
+            lambda_d: self.lambda_d,
         })
     }
 
@@ -243,6 +263,7 @@ impl Config {
             law: self.law.clone(),
             tol: self.tol,
             unit_optional: false,
+            bending_stiffness: self.bending_stiffness.as_ref().map(|q| q.0.clone()),
         })
     }
 
@@ -348,5 +369,23 @@ mod tests {
             "{e}"
         );
         assert!(quantity("rs", "400nm", LENGTH).is_err());
+        // A bending stiffness in eV, J or N m (units of two words).
+        let ev = quantity("bending_stiffness", "1.4 eV", BENDING).unwrap();
+        assert!((ev - 2.243_047_287_6e-19).abs() < 1e-28, "{ev}");
+        assert_eq!(
+            quantity("bending_stiffness", "2.2e-19 J", BENDING).unwrap(),
+            2.2e-19
+        );
+        assert_eq!(
+            quantity("bending_stiffness", "2.2e-19 N m", BENDING).unwrap(),
+            2.2e-19
+        );
+        let e = quantity("bending_stiffness", "1.4 kcal", BENDING)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("bending_stiffness") && e.contains("kcal") && e.contains("eV"),
+            "{e}"
+        );
     }
 }

@@ -34,6 +34,8 @@ pub struct RawInfer {
     pub tol: Option<f64>,
     /// Whether a bare number is SI (the command line) or a unit is required (TOML).
     pub unit_optional: bool,
+    /// A plate's bending stiffness (`"1.4 eV"`, N·m; exact).
+    pub bending_stiffness: Option<String>,
 }
 
 impl RawInfer {
@@ -68,12 +70,27 @@ impl RawInfer {
                 values.push((field, q));
             }
         }
+        let key = naming.key("bending_stiffness");
+        let bending = self
+            .bending_stiffness
+            .as_ref()
+            .map(|text| {
+                let q = units::uncertain(&key, text, units::BENDING, self.unit_optional)?;
+                match q.sigma {
+                    0.0 => Ok(q.value),
+                    _ => Err(JobError::Input(format!(
+                        "{key} = \"{text}\": an uncertainty of the bending stiffness is not propagated; give it exact"
+                    ))),
+                }
+            })
+            .transpose()?;
         Ok(given::RawInfer {
             force,
             values,
             unknown: self.unknown,
             law: self.law.clone(),
             tol: self.tol,
+            bending_stiffness: bending,
         })
     }
 

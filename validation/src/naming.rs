@@ -38,6 +38,12 @@ const KEYS: &[&str] = &[
     "a_max",
     "h_max",
     "law",
+    // a plate's bending
+    "bending_stiffness",
+    "thickness",
+    "young",
+    "d_bar",
+    "lambda_d",
     // tabor infer
     "force",
     "unknown",

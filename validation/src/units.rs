@@ -25,6 +25,18 @@ pub const TENSION: &[(&str, f64)] = &[
 /// Pressures.
 pub const PRESSURE: &[(&str, f64)] = &[("Pa", 1.0), ("kPa", 1e3), ("MPa", 1e6), ("GPa", 1e9)];
 
+/// Young's moduli (a plate's `young`).
+pub const MODULUS: &[(&str, f64)] = &[("Pa", 1.0), ("MPa", 1e6), ("GPa", 1e9), ("TPa", 1e12)];
+
+/// Bending stiffnesses (N·m = J; graphene's is quoted as 1.4 eV).
+pub const BENDING: &[(&str, f64)] = &[
+    ("N m", 1.0),
+    ("N·m", 1.0),
+    ("Nm", 1.0),
+    ("J", 1.0),
+    ("eV", tabor_models::app::ELECTRONVOLT),
+];
+
 /// Forces (the measured pull-off force of `tabor infer`).
 pub const FORCE: &[(&str, f64)] = &[
     ("N", 1.0),
@@ -81,11 +93,13 @@ pub fn uncertain(
             rest = tail;
         }
     }
+    // A unit may have words (`N m`).
+    let unit = rest.join(" ");
     let factor = match rest {
         [] if unit_optional => 1.0,
-        [unit] => units
+        [_, ..] => units
             .iter()
-            .find(|u| u.0 == *unit)
+            .find(|u| u.0 == unit)
             .map(|u| u.1)
             .ok_or_else(|| {
                 JobError::Input(format!(

@@ -3,6 +3,7 @@
 //! bulge, §4c(iii)), on the micro model's input, with their
 //! force–displacement curves.
 
+use super::structure::on_structure;
 use super::{AppError, Input};
 use crate::bradley::{bulged_force, pressurized_pull_off, rigid_force, rigid_pull_off, Bulge};
 use crate::error::ParameterError;
@@ -83,7 +84,10 @@ pub fn bradley(input: &Input) -> Result<BradleyReport, AppError> {
         pull_off_force_n: force(f_c),
     };
     let bulge = match input.dimensionless.lambda_p.is_finite() {
-        true => input.problem()?.bulge.map(|b| b.shape),
+        true => on_structure!(input.structure, |s| input
+            .problem_on(s)?
+            .bulge
+            .map(|b| b.shape)),
         false => None,
     };
     let (pressurized, w_c) = match &bulge {

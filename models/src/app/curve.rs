@@ -13,9 +13,11 @@ use tabor_framework::continuation::{Direction, Location, StopReason};
 use tabor_framework::observe::OnPoint;
 use tabor_framework::prelude::*;
 
+use super::structure::on_structure;
 use super::{AppError, Cancel, Input};
 use crate::error::{readable, ModelError, ParameterError};
 use crate::micro::DEFAULT_SPACING;
+use crate::structure::Structure;
 
 /// One point of a force–displacement curve.
 #[derive(Clone, Copy, Debug, serde::Serialize)]
@@ -199,7 +201,22 @@ pub fn curve(
     if let Some(h) = h_max {
         check_h_max(h)?;
     }
-    let problem = input.problem()?.for_whole_branch(DEFAULT_SPACING)?;
+    on_structure!(input.structure, |structure| curve_on(
+        input, structure, h_max, cancel, progress
+    ))
+}
+
+/// [`curve`] on `structure`, the one `input` names.
+fn curve_on<S: Structure>(
+    input: &Input,
+    structure: S,
+    h_max: Option<f64>,
+    cancel: &Cancel,
+    progress: &mut dyn FnMut(usize),
+) -> Result<Curve, AppError> {
+    let problem = input
+        .problem_on(structure)?
+        .for_whole_branch(DEFAULT_SPACING)?;
     let w_c = problem.bulge_height();
     let delta_max = h_max.map(|h| h + 1.0 + w_c);
     // The solutions of the last two accepted points.

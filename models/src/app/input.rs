@@ -1,23 +1,28 @@
 //! The input of the micro-model jobs (pull-off, sweep, curve, Bradley):
-//! dimensionless or SI parameters, the traction law and the tolerance.
+//! dimensionless or SI parameters, the structure (membrane or plate), the
+//! traction law and the tolerance.
 
 use tabor_framework::prelude::Scheme;
 
 use super::derived::derived;
-use super::AppError;
+use super::{AppError, StructureChoice};
 use crate::error::ParameterError;
 use crate::micro::{MicroProblem, DEFAULT_SPACING, DEFAULT_TOLERANCE};
+use crate::structure::{Membrane, Structure};
 use crate::tabor::{Dimensionless, SiInput};
 use crate::traction::{AnyLaw, LawSpec};
 
 /// Dimensionless parameters, optionally with the SI quantities they came
-/// from, the law and the relative tolerance on F_c.
+/// from, the structure, the law and the relative tolerance on F_c.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Input {
     /// Dimensionless parameters.
     pub dimensionless: Dimensionless,
     /// SI input, if given.
     pub si: Option<SiInput>,
+    /// The structure (default the membrane).
+    #[serde(default)]
+    pub structure: StructureChoice,
     /// The traction law (default LJ 3–9).
     #[serde(default)]
     pub law: LawSpec,
@@ -71,6 +76,7 @@ impl Input {
         Ok(Self {
             dimensionless,
             si: Some(si),
+            structure: StructureChoice::Membrane,
             law: LawSpec::default(),
             tolerance: DEFAULT_TOLERANCE,
         })
@@ -85,6 +91,7 @@ impl Input {
         Ok(Self {
             dimensionless: d,
             si: None,
+            structure: StructureChoice::Membrane,
             law: LawSpec::default(),
             tolerance: DEFAULT_TOLERANCE,
         })
@@ -111,14 +118,45 @@ impl Input {
         Self { law, ..self }
     }
 
-    /// The micro problem of this input, on the default mesh.
+    /// The same input on `structure`.
+    pub fn with_structure(self, structure: StructureChoice) -> Self {
+        Self { structure, ..self }
+    }
+
+    /// The combined λ of this input on its structure
+    /// ([`StructureChoice::lambda`]).
+    pub fn lambda(&self) -> f64 {
+        self.structure.lambda(&self.dimensionless)
+    }
+
+    /// The membrane's micro problem of this input, on the default mesh.
+    ///
+    /// # Errors
+    /// [`AppError::Input`] for a plate input (use [`Input::problem_on`]),
+    /// else as [`Input::problem_on`].
+    pub fn problem(&self) -> Result<MicroProblem<AnyLaw>, AppError> {
+        if self.structure != StructureChoice::Membrane {
+            return Err(AppError::Input(format!(
+                "the input is a {}: build its problem with Input::problem_on",
+                self.structure.name()
+            )));
+        }
+        self.problem_on(Membrane)
+    }
+
+    /// The micro problem of this input on `structure` (the one its
+    /// [`StructureChoice`] names), on the default mesh.
     ///
     /// # Errors
     /// [`AppError`] for input out of range or a failed set-up.
-    pub fn problem(&self) -> Result<MicroProblem<AnyLaw>, AppError> {
+    pub fn problem_on<S: Structure>(
+        &self,
+        structure: S,
+    ) -> Result<MicroProblem<AnyLaw, S>, AppError> {
         let law = self.law.build()?;
-        let mut problem = MicroProblem::rescaled(
+        let mut problem = MicroProblem::rescaled_with(
             law,
+            structure,
             &self.dimensionless,
             DEFAULT_SPACING,
             Scheme::Collocation,

@@ -16,13 +16,16 @@ use serde::ser::{SerializeStruct, Serializer};
 use tabor_framework::prelude::Scheme;
 
 use super::map_axis::{check_axes, point, GridPoint, MapRange};
-use super::{AppError, Cancel, Input};
-use crate::micro::{sweep, SweepPoint, DEFAULT_SPACING};
+use super::structure::on_structure;
+use super::{AppError, Cancel, Input, StructureChoice};
+use crate::micro::{sweep_with, SweepPoint, DEFAULT_SPACING};
+use crate::structure::Structure;
 use crate::tabor::{Dimensionless, Regime};
 use crate::traction::AnyLaw;
 
-/// What to map: the fixed parameters (dimensionless or SI, the law), and
-/// the two axes. Maps run at the default tolerance.
+/// What to map: the fixed parameters (dimensionless or SI, the structure,
+/// the law), and the two axes. Maps run at the default tolerance; a
+/// plate's `D̄` is the same at every point.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MapSpec {
     /// The fixed parameters (the axes' parameters are replaced).
@@ -150,6 +153,21 @@ pub fn map(
     cancel: &Cancel,
     progress: &(dyn Fn() + Sync),
 ) -> Result<MapOutcome, AppError> {
+    on_structure!(spec.base.structure, |s| map_on(
+        spec, &s, jobs, cancel, progress
+    ))
+}
+
+/// [`map`] on `structure`, the one `spec` names: the points' λ are its
+/// combined λ ([`StructureChoice::lambda`]).
+fn map_on<S: Structure>(
+    spec: &MapSpec,
+    structure: &S,
+    jobs: usize,
+    cancel: &Cancel,
+    progress: &(dyn Fn() + Sync),
+) -> Result<MapOutcome, AppError> {
+    let choice: StructureChoice = spec.base.structure;
     let Grid {
         xs,
         ys,
@@ -158,7 +176,7 @@ pub fn map(
     let law = spec.base.law.build()?;
     let lambda: Vec<Vec<f64>> = grid
         .iter()
-        .map(|row| row.iter().map(|g| g.input.lambda()).collect())
+        .map(|row| row.iter().map(|g| choice.lambda(&g.input)).collect())
         .collect();
     let cost = |r: &Vec<f64>| r.iter().map(|l| 1.0 + l.sqrt()).sum::<f64>();
     let mut order: Vec<usize> = (0..grid.len()).collect();
@@ -176,7 +194,7 @@ pub fn map(
                         break;
                     };
                     let row = map_row(
-                        law,
+                        (law, structure),
                         (index, &grid[index]),
                         (xs, ys[index]),
                         cancel,
@@ -194,6 +212,9 @@ pub fn map(
         rows.extend(rx);
     });
     rows.sort_by_key(|r| r.index);
+    for p in rows.iter_mut().flat_map(|r| r.points.iter_mut()).flatten() {
+        p.point.lambda = choice.lambda(&p.point.input);
+    }
     let cancelled = rows.len() < grid.len();
     Ok(MapOutcome {
         xs,
@@ -204,10 +225,10 @@ pub fn map(
     })
 }
 
-/// One row, swept from its end of smaller λ; `None` if cancelled before
-/// it was finished.
-fn map_row(
-    law: &AnyLaw,
+/// One row on `structure`, swept from its end of smaller λ; `None` if
+/// cancelled before it was finished.
+fn map_row<S: Structure>(
+    (law, structure): (&AnyLaw, &S),
     (index, inputs): (usize, &[GridPoint]),
     (xs, y): (&[f64], f64),
     cancel: &Cancel,
@@ -221,8 +242,9 @@ fn map_row(
     let mut start = 0;
     while start < n {
         let mut k = start;
-        let result = sweep(
+        let result = sweep_with(
             law,
+            structure,
             &ordered[start..],
             DEFAULT_SPACING,
             Scheme::Collocation,

@@ -4,8 +4,9 @@
 //! naming of a parameter as the user wrote it (a flag, a TOML key) is the
 //! caller's.
 //!
-//! * [`Input`]: dimensionless or SI input, the traction law
-//!   ([`LawSpec`](crate::traction::LawSpec)) and the tolerance;
+//! * [`Input`]: dimensionless or SI input, the structure
+//!   ([`StructureChoice`]: the membrane, or the plate with its `D̄`), the
+//!   traction law ([`LawSpec`](crate::traction::LawSpec)) and the tolerance;
 //! * [`pull_off`] → [`PullOffReport`], with the physical [`Validity`] of
 //!   SI input;
 //! * [`sweep`] over a [`SweepSpec`] → [`SweepOutcome`], rows in order;
@@ -39,6 +40,7 @@ mod macro_job;
 mod map;
 mod map_axis;
 mod pulloff;
+mod structure;
 mod sweep;
 mod sweep_threads;
 mod validity;
@@ -56,6 +58,7 @@ pub use macro_job::{macro_branch, macro_problem, MacroJob, MacroReport, MacroSi,
 pub use map::{map, MapCsvRow, MapOutcome, MapPoint, MapRow, MapSpec};
 pub use map_axis::{MapAxis, MapRange, MAP_POINTS};
 pub use pulloff::{pull_off, PullOffReport};
+pub use structure::{d_bar_of, plate_bending, StructureChoice, ELECTRONVOLT, GRAPHENE_BENDING};
 pub use sweep::{check_points, sweep, SweepOutcome, SweepRow, SweepSpec, Swept, POINTS};
 pub use validity::{Validity, MAX_CONTACT_OVER_RS, MAX_SLOPE, MAX_STRAIN};
 

@@ -1,16 +1,21 @@
 //! The pull-off job: F_c of one input, with the Tabor parameters, the SI
 //! force and displacement and the physical validity at pull-off.
 
+use super::structure::on_structure;
 use super::validity::Validity;
 use super::{AppError, Input};
 use crate::micro::{Geometry, PullOff, PullOffKind};
+use crate::structure::Structure;
 use crate::tabor::Regime;
 use crate::traction::LawSpec;
 
 /// A pull-off result with the Tabor parameters and SI conversions.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct PullOffReport {
-    /// Combined λ (4.18).
+    /// `"membrane"` or `"plate"`.
+    pub structure: &'static str,
+    /// Combined λ: (4.18), for a plate with bending
+    /// ([`combined_lambda_with_bending`](crate::tabor::combined_lambda_with_bending)).
     pub lambda: f64,
     /// λ_E.
     #[serde(rename = "lambda_E")]
@@ -21,6 +26,15 @@ pub struct PullOffReport {
     /// λ_p (null when infinite).
     #[serde(rename = "lambda_p")]
     pub lambda_p: Option<f64>,
+    /// λ_D = λ_E²/D̄ of a plate (null for a membrane).
+    #[serde(rename = "lambda_D")]
+    pub lambda_d: Option<f64>,
+    /// D̄ = D/(Et z0²) of a plate (null for a membrane).
+    #[serde(rename = "D_bar")]
+    pub d_bar: Option<f64>,
+    /// The plate's bending stiffness D in N·m (SI input only).
+    #[serde(rename = "bending_stiffness_N_m")]
+    pub bending_stiffness: Option<f64>,
     /// Regime label.
     pub regime: &'static str,
     /// The traction law.
@@ -79,9 +93,17 @@ fn finite(v: f64) -> Option<f64> {
 /// # Errors
 /// [`AppError`] for bad input or a failed solve.
 pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), AppError> {
+    on_structure!(input.structure, |structure| pull_off_on(input, structure))
+}
+
+/// [`pull_off`] on `structure`, the one `input` names.
+fn pull_off_on<S: Structure>(
+    input: &Input,
+    structure: S,
+) -> Result<(PullOffReport, PullOff), AppError> {
     let started = std::time::Instant::now();
     let d = input.dimensionless;
-    let problem = input.problem()?;
+    let problem = input.problem_on(structure)?;
     let result = problem.pull_off(&mut ())?;
     let validity = input.si.map(|si| Validity::of(&problem, &result, &si));
     let (force, displacement) = match input.si {
@@ -91,12 +113,17 @@ pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), AppError> {
         ),
         None => (None, None),
     };
+    let d_bar = input.structure.d_bar();
     let report = PullOffReport {
-        lambda: d.lambda(),
+        structure: input.structure.name(),
+        lambda: input.lambda(),
         lambda_e: d.lambda_e,
         lambda_t: finite(d.lambda_t),
         lambda_p: finite(d.lambda_p),
-        regime: Regime::of(d.lambda()).label(),
+        lambda_d: input.structure.lambda_d(d.lambda_e),
+        d_bar,
+        bending_stiffness: d_bar.zip(input.si).map(|(b, si)| b * si.et * si.z0 * si.z0),
+        regime: Regime::of(input.lambda()).label(),
         law: input.law.clone(),
         f_c: result.f_c,
         f_c_error: result.f_c_error,

@@ -6,8 +6,9 @@ use std::str::FromStr;
 
 use serde::ser::{SerializeStruct, Serializer};
 
+use super::structure::on_structure;
 use super::sweep_threads::sweep_parallel;
-use super::{AppError, Cancel};
+use super::{AppError, Cancel, StructureChoice};
 use crate::error::ParameterError;
 use crate::micro::SweepPoint;
 use crate::tabor::Dimensionless;
@@ -115,12 +116,16 @@ pub fn check_points(points: usize, name: &str) -> Result<(), AppError> {
     )))
 }
 
-/// What to sweep: the base input, the law, the swept parameter and its
-/// log-spaced range. Sweeps run at the default tolerance.
+/// What to sweep: the base input, the structure, the law, the swept
+/// parameter and its log-spaced range. Sweeps run at the default
+/// tolerance; a plate's `D̄` is the same at every point.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SweepSpec {
     /// The other parameters (the swept one is replaced).
     pub base: Dimensionless,
+    /// The structure (default the membrane).
+    #[serde(default)]
+    pub structure: StructureChoice,
     /// The traction law.
     #[serde(default)]
     pub law: LawSpec,
@@ -239,7 +244,8 @@ pub fn sweep(
     let stop = || declined.is_cancelled() || cancel.is_cancelled();
     let mut rows: Vec<SweepRow> = Vec::with_capacity(inputs.len());
     let mut failure = None;
-    sweep_parallel(&law, &inputs, jobs.max(1), &stop, |rx| {
+    let structure = spec.structure;
+    let receive = |rx: std::sync::mpsc::Receiver<super::sweep_threads::Indexed>| {
         // Points come out of order (the upper part of the range is swept
         // downward); rows are handed over in order.
         let mut pending = BTreeMap::new();
@@ -250,7 +256,8 @@ pub fn sweep(
                     break;
                 };
                 match result {
-                    Ok(point) => {
+                    Ok(mut point) => {
+                        point.lambda = structure.lambda(&point.input);
                         let row = SweepRow {
                             parameter: spec.parameter,
                             point,
@@ -267,7 +274,15 @@ pub fn sweep(
                 }
             }
         }
-    });
+    };
+    on_structure!(structure, |s| sweep_parallel(
+        &law,
+        &s,
+        &inputs,
+        jobs.max(1),
+        &stop,
+        receive
+    ));
     let cancelled = failure.is_none() && rows.len() < inputs.len();
     Ok(SweepOutcome {
         rows,

@@ -15,19 +15,21 @@ use std::sync::mpsc::{channel, Receiver, Sender};
 use tabor_framework::prelude::Scheme;
 
 use crate::error::ModelError;
-use crate::micro::{sweep, SweepPoint, DEFAULT_SPACING};
+use crate::micro::{sweep_with, SweepPoint, DEFAULT_SPACING};
+use crate::structure::Structure;
 use crate::tabor::Dimensionless;
 use crate::traction::TractionLaw;
 
 /// A sweep point by its index in the range, or why the sweep stopped there.
 pub(super) type Indexed = (usize, Result<SweepPoint, ModelError>);
 
-/// Sweep `inputs` under `law` (on two threads if `jobs ≥ 2`), handing the
-/// stream of points (in the order they are done) to `receive`, which runs
-/// on this thread meanwhile; once `stop` returns `true` every sweep ends
-/// after its current point.
-pub(super) fn sweep_parallel<L: TractionLaw>(
+/// Sweep `inputs` on `structure` under `law` (on two threads if
+/// `jobs ≥ 2`), handing the stream of points (in the order they are done)
+/// to `receive`, which runs on this thread meanwhile; once `stop` returns
+/// `true` every sweep ends after its current point.
+pub(super) fn sweep_parallel<L: TractionLaw, S: Structure>(
     law: &L,
+    structure: &S,
     inputs: &[Dimensionless],
     jobs: usize,
     stop: &(dyn Fn() -> bool + Sync),
@@ -44,11 +46,14 @@ pub(super) fn sweep_parallel<L: TractionLaw>(
     std::thread::scope(|scope| {
         let up = tx.clone();
         let down = tx;
-        let upward = move || run(law, lower, (0..cut).map(at).collect(), &up, stop);
+        let upward = move || {
+            let indices = (0..cut).map(at).collect();
+            run((law, structure), lower, indices, &up, stop)
+        };
         let downward = move || {
             let reversed: Vec<Dimensionless> = upper.iter().rev().copied().collect();
             run(
-                law,
+                (law, structure),
                 &reversed,
                 (cut..n).rev().map(at).collect(),
                 &down,
@@ -69,8 +74,8 @@ pub(super) fn sweep_parallel<L: TractionLaw>(
 }
 
 /// Sweep `part` in order, sending each point under its index from `indices`.
-fn run<L: TractionLaw>(
-    law: &L,
+fn run<L: TractionLaw, S: Structure>(
+    (law, structure): (&L, &S),
     part: &[Dimensionless],
     indices: Vec<usize>,
     tx: &Sender<Indexed>,
@@ -80,7 +85,8 @@ fn run<L: TractionLaw>(
         return;
     }
     let mut k = 0;
-    let result = sweep(law, part, DEFAULT_SPACING, Scheme::Collocation, |p| {
+    let scheme = Scheme::Collocation;
+    let result = sweep_with(law, structure, part, DEFAULT_SPACING, scheme, |p| {
         let sent = tx.send((indices[k], Ok(p.clone()))).is_ok();
         k += 1;
         sent && !stop()

@@ -18,6 +18,7 @@
 use tabor_framework::problem::Solution;
 
 use crate::micro::{Geometry, MicroProblem, PullOff};
+use crate::structure::Structure;
 use crate::tabor::SiInput;
 use crate::traction::TractionLaw;
 
@@ -41,7 +42,11 @@ pub struct Validity {
 
 impl Validity {
     /// Of the pull-off `pull` of `problem`, for the SI input `si`.
-    pub fn of<L: TractionLaw>(problem: &MicroProblem<L>, pull: &PullOff, si: &SiInput) -> Self {
+    pub fn of<L: TractionLaw, S: Structure>(
+        problem: &MicroProblem<L, S>,
+        pull: &PullOff,
+        si: &SiInput,
+    ) -> Self {
         let solution = &pull.solution;
         let ratio = (si.z0 / si.rs).sqrt();
         let (mut slope, mut strain) = (0.0_f64, 0.0_f64);
@@ -83,18 +88,23 @@ impl Validity {
 
 /// `(R, [W', N, N'])` at every node of `solution`, in the order of
 /// `Micro::profile` (whose `R` they take): the disc's nodes, or the inner
-/// side's then the outer side's from the contact line out.
-fn nodes<L: TractionLaw>(problem: &MicroProblem<L>, solution: &Solution) -> Vec<(f64, [f64; 3])> {
+/// side's then the outer side's from the contact line out. The states are
+/// found by the structure's names (`dW`, `N`, `dN`; every structure has a
+/// slope and the membrane's stress resultant and its derivative).
+fn nodes<L: TractionLaw, S: Structure>(
+    problem: &MicroProblem<L, S>,
+    solution: &Solution,
+) -> Vec<(f64, [f64; 3])> {
     let model = &problem.problem.model().inner;
+    let names = model.structure.state_names();
+    let at = |name: &str| names.iter().position(|n| n == name).unwrap_or(usize::MAX);
+    let columns = [at("dW"), at("N"), at("dN")];
     let n = solution.mesh.nodes().len();
     let m = solution.states;
+    let side_states = names.len();
     let row = |i: usize, side: usize| {
-        let k = i * m + 4 * side;
-        [
-            solution.values[k + 1],
-            solution.values[k + 2],
-            solution.values[k + 3],
-        ]
+        let k = i * m + side_states * side;
+        columns.map(|c| solution.values.get(k + c).copied().unwrap_or(f64::NAN))
     };
     let rows: Vec<[f64; 3]> = match model.geometry {
         Geometry::Disc => (0..n).map(|i| row(i, 0)).collect(),

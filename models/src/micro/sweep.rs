@@ -77,7 +77,9 @@ pub fn sweep_with<L: TractionLaw, S: Structure>(
 #[derive(Clone, Debug)]
 pub struct WarmStart<L: TractionLaw, S: Structure> {
     law: L,
-    structure: S,
+    /// The structure of the next point (it may change between points: the
+    /// warm start takes each point's own parameters, as its shared ones).
+    pub structure: S,
     spacing: f64,
     scheme: Scheme,
     /// Relative tolerance on F_c of every point (default [`super::DEFAULT_TOLERANCE`]).

@@ -4,6 +4,7 @@
 //! --test suite <module>::`).
 
 mod app;
+mod app_plate;
 mod hencky;
 mod infer;
 mod laws;

@@ -26,6 +26,9 @@ pub struct Cli {
     /// The command (none: the built-in example).
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// The built-in example also as a plate with graphene's measured bending stiffness (1.4 eV).
+    #[arg(long)]
+    pub bending: bool,
 }
 
 /// The unknown of `tabor infer`, read by [`Unknown`]'s own spelling.
@@ -254,6 +257,28 @@ pub struct Params {
     /// Traction law: lj-3-9 (default), lj:N,M (Lennard-Jones N-M), morse:RANGE, rydberg:RANGE or table:FILE.csv (columns G,t or g_m,traction_Pa).
     #[arg(long)]
     law: Option<String>,
+    #[command(flatten)]
+    bending: Bending,
+}
+
+/// A plate's bending (at most one of these; none: the membrane).
+#[derive(Args, Clone, Copy)]
+struct Bending {
+    /// Plate: bending stiffness D, N·m (SI input; graphene 2.24e-19 = 1.4 eV).
+    #[arg(long, allow_hyphen_values = true)]
+    bending_stiffness: Option<f64>,
+    /// Plate: thickness t, m, with --young (D = E t³/12(1-ν²), Et = E t).
+    #[arg(long, allow_hyphen_values = true)]
+    thickness: Option<f64>,
+    /// Plate: Young's modulus E, Pa, with --thickness.
+    #[arg(long, allow_hyphen_values = true)]
+    young: Option<f64>,
+    /// Plate: rescaled bending stiffness D̄ = D/(Et z0²).
+    #[arg(long, allow_hyphen_values = true)]
+    d_bar: Option<f64>,
+    /// Plate: bending Tabor parameter λ_D = γR_s²/D (D̄ = λ_E²/λ_D).
+    #[arg(long, allow_hyphen_values = true)]
+    lambda_d: Option<f64>,
 }
 
 /// The SI quantities every model takes (all but z0).
@@ -300,6 +325,11 @@ impl Params {
             p: si.p,
             nu: si.nu,
             law: self.law.clone(),
+            bending_stiffness: self.bending.bending_stiffness,
+            thickness: self.bending.thickness,
+            young: self.bending.young,
+            d_bar: self.bending.d_bar,
+            lambda_d: self.bending.lambda_d,
         }
     }
 }
@@ -379,6 +409,9 @@ pub struct InferParams {
     /// Traction law: lj-3-9 (default), lj:N,M or morse:RANGE.
     #[arg(long)]
     law: Option<String>,
+    /// A plate's bending stiffness D (N·m, or with a unit: "1.4 eV"; exact); omitted: the membrane.
+    #[arg(long, allow_hyphen_values = true)]
+    bending_stiffness: Option<String>,
 }
 
 impl InferParams {
@@ -404,6 +437,7 @@ impl InferParams {
             law: self.law.clone(),
             tol,
             unit_optional: true,
+            bending_stiffness: self.bending_stiffness.clone(),
         }
     }
 }

@@ -20,8 +20,13 @@ use crate::{config, interrupt, output, reproduce};
 pub fn execute(cli: Cli) -> Result<(), JobError> {
     let named = |e: JobError| e.named(Naming::Cli);
     let Some(command) = cli.command else {
-        return example::run();
+        return example::run(cli.bending);
     };
+    if cli.bending {
+        return Err(JobError::Input(
+            "--bending is an option of the built-in example (`tabor --bending`), not of a command; a command takes --bending-stiffness".into(),
+        ));
+    }
     match command {
         Command::Pulloff { params, tol, json } => {
             let mut input = params.raw().resolve(None, &Naming::Cli)?;

@@ -33,6 +33,8 @@ pub fn run(input: &Input, h_max: Option<f64>, out: &Path, json: bool) -> Result<
             "ended": curve.ended.label(),
             "h_last": curve.h_last(),
             "law": input.law,
+            "structure": input.structure.name(),
+            "D_bar": input.structure.d_bar(),
         });
         println!("{value}");
     } else {

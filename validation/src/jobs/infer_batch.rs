@@ -102,6 +102,7 @@ pub fn run(raw: &RawInfer, files: &Files, json: bool) -> Result<(), JobError> {
         unknown: spec.unknown,
         law: &spec.law,
         tolerance: spec.tolerance,
+        bending_stiffness: spec.bending_stiffness,
     };
     let started = std::time::Instant::now();
     let outcome = app::infer_batch(&measurements, &batch, interrupt::token(), &mut write)?;

@@ -23,6 +23,14 @@ pub fn table(input: &Input) -> Result<PullOffReport, JobError> {
     let report = solve(input)?;
     let show = |v: Option<f64>| v.map_or("inf".to_string(), |v| format!("{v:.6}"));
     println!();
+    println!("  structure                  {:>14}", report.structure);
+    if let (Some(d_bar), Some(lambda_d)) = (report.d_bar, report.lambda_d) {
+        if let Some(d) = report.bending_stiffness {
+            println!("  bending stiffness D        {:>11.4e} N m", d);
+        }
+        println!("  D_bar = D/(Et z0^2)        {:>14.6e}", d_bar);
+        println!("  lambda_D = gamma Rs^2/D    {:>14.6e}", lambda_d);
+    }
     println!("  Tabor parameter lambda     {:>14.6}", report.lambda);
     println!("  lambda_E                   {:>14.6}", report.lambda_e);
     println!("  lambda_T                   {:>14}", show(report.lambda_t));
@@ -76,8 +84,14 @@ pub fn line(input: &Input, json: bool) -> Result<(), JobError> {
         return self::json(input);
     }
     let report = solve(input)?;
+    let plate = match (report.d_bar, report.lambda_d) {
+        (Some(d_bar), Some(lambda_d)) => {
+            format!("plate, D_bar = {d_bar:.4e}, lambda_D = {lambda_d:.4e}, ")
+        }
+        _ => String::new(),
+    };
     println!(
-        "F_c = {:.9} +- {:.1e} (lambda = {:.6}, {}), H_c = {:.4}",
+        "F_c = {:.9} +- {:.1e} ({plate}lambda = {:.6}, {}), H_c = {:.4}",
         report.f_c, report.f_c_error, report.lambda, report.regime, report.h_c
     );
     Ok(())

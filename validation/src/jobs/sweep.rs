@@ -75,6 +75,8 @@ pub fn run(spec: &SweepSpec, out: &Path, jobs: usize, json: bool) -> Result<(), 
             "points": written,
             "requested": requested,
             "law": spec.law,
+            "structure": spec.structure.name(),
+            "D_bar": spec.structure.d_bar(),
         });
         println!("{summary}");
     } else {

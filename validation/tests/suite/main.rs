@@ -10,6 +10,7 @@ mod cli_infer;
 mod cli_laws;
 mod cli_map;
 mod cli_output;
+mod cli_plate;
 mod common;
 mod curve_landing;
 mod fig3;

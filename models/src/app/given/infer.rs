@@ -30,6 +30,8 @@ pub struct RawInfer {
     pub law: Option<String>,
     /// Relative tolerance on F_c (default [`INFER_TOLERANCE`]).
     pub tol: Option<f64>,
+    /// A plate's bending stiffness D, N·m (exact; `None`: the membrane).
+    pub bending_stiffness: Option<f64>,
 }
 
 impl RawInfer {
@@ -122,6 +124,7 @@ impl RawInfer {
             unknown,
             law,
             tolerance: self.tol.unwrap_or(INFER_TOLERANCE),
+            bending_stiffness: self.bending_stiffness,
         };
         if force_required {
             spec.validate().map_err(|e| spelling.named(e))?;

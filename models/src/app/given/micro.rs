@@ -1,5 +1,6 @@
 //! The micro-model parameters as given ([`RawInput`]) and their resolution
-//! into an [`Input`], a [`SweepSpec`] or the SI input alone.
+//! into an [`Input`], a [`SweepSpec`] or the SI input alone (a plate's
+//! bending: `bending.rs`).
 
 use super::table::table_scales;
 use super::{at, exclusive, first, law, need, Spelling};
@@ -36,6 +37,16 @@ pub struct RawInput {
     pub nu: Option<f64>,
     /// The law's spelling (default `lj-3-9`).
     pub law: Option<String>,
+    /// A plate's bending stiffness D, N·m (SI input).
+    pub bending_stiffness: Option<f64>,
+    /// A plate's thickness t, m (with `young`: D = E t³/12(1−ν²), Et = E t).
+    pub thickness: Option<f64>,
+    /// Young's modulus E, Pa (with `thickness`).
+    pub young: Option<f64>,
+    /// A plate's rescaled bending stiffness D̄ = D/(Et z0²).
+    pub d_bar: Option<f64>,
+    /// A plate's bending Tabor parameter λ_D = γR_s²/D (D̄ = λ_E²/λ_D).
+    pub lambda_d: Option<f64>,
 }
 
 impl RawInput {
@@ -112,6 +123,7 @@ impl RawInput {
         value: f64,
         spelling: &dyn Spelling,
     ) -> Result<Self, AppError> {
+        self.check_bending_axis((which, axis), spelling)?;
         let mut raw = self.clone();
         let Some(slot) = raw.slot(axis.name()) else {
             return Err(AppError::Input(format!("no parameter {}", axis.name())));
@@ -132,7 +144,8 @@ impl RawInput {
     }
 
     /// The job input, for a sweep of `swept` if given (its λ then comes
-    /// from the sweep and may not be given here). With SI input and a
+    /// from the sweep and may not be given here), on the plate of the
+    /// bending input given (module `bending`) or the membrane. With SI input and a
     /// table in SI units (`g_m,traction_Pa`), z0 and γ are the table's own
     /// and may not be given; with dimensionless input such a table gives
     /// the law's shape.
@@ -146,7 +159,20 @@ impl RawInput {
         swept: Option<Swept>,
         spelling: &dyn Spelling,
     ) -> Result<Input, AppError> {
+        let input = self.resolve_membrane(swept, spelling)?;
+        let structure = self.structure(&input, swept, spelling)?;
+        Ok(input.with_structure(structure))
+    }
+
+    /// [`RawInput::resolve`] without the bending (Et from a thickness and
+    /// Young's modulus if given).
+    fn resolve_membrane(
+        &self,
+        swept: Option<Swept>,
+        spelling: &dyn Spelling,
+    ) -> Result<Input, AppError> {
         let law = law(self.law.as_deref(), spelling)?;
+        let et = self.in_plane_stiffness(spelling)?;
         let dimensionless = exclusive(&self.si_keys(), &self.dimensionless_keys(), spelling)?;
         if let Some(swept) = swept {
             self.check_swept(swept, spelling)?;
@@ -188,7 +214,7 @@ impl RawInput {
         };
         let need = |v, key| need(v, key, &why, spelling);
         let si = SiInput {
-            et: need(self.et, "et")?,
+            et: need(et, "et")?,
             gamma: need(gamma, "gamma")?,
             rs: need(self.rs, "rs")?,
             rf: need(self.rf, "rf")?,
@@ -238,6 +264,7 @@ impl RawInput {
         let input = self.resolve(Some(parameter), spelling)?;
         let spec = SweepSpec {
             base: input.dimensionless,
+            structure: input.structure,
             law: input.law,
             parameter,
             from,

@@ -9,6 +9,7 @@
 //! of range is [`AppError::Parameter`] renamed by [`Spelling::parameter`];
 //! a λ derived from valid SI values but out of range is [`AppError::Input`].
 
+mod bending;
 mod infer;
 mod macro_input;
 mod micro;
@@ -126,5 +127,7 @@ fn need(
     value.ok_or_else(|| at(key, format!("{} is required {why}", spelling.key(key))))
 }
 
+#[cfg(test)]
+mod bending_tests;
 #[cfg(test)]
 mod tests;

@@ -6,7 +6,7 @@ use crate::app::{Input, MapAxis, Swept};
 use crate::traction::{Lj39, TractionLaw};
 
 /// Library names in angle brackets: `<lambda_e>`.
-struct Brackets;
+pub(super) struct Brackets;
 
 impl Spelling for Brackets {
     fn key(&self, name: &str) -> String {
@@ -21,7 +21,11 @@ impl Spelling for Brackets {
 }
 
 /// `result` is [`AppError::Named`] `parameter` with a message starting with `start`.
-fn refused<T: std::fmt::Debug>(result: Result<T, AppError>, parameter: &str, start: &str) {
+pub(super) fn refused<T: std::fmt::Debug>(
+    result: Result<T, AppError>,
+    parameter: &str,
+    start: &str,
+) {
     match result {
         Err(AppError::Named {
             parameter: p,
@@ -34,7 +38,7 @@ fn refused<T: std::fmt::Debug>(result: Result<T, AppError>, parameter: &str, sta
     }
 }
 
-fn graphene() -> RawInput {
+pub(super) fn graphene() -> RawInput {
     RawInput {
         et: Some(340.0),
         gamma: Some(0.2125),

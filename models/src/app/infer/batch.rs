@@ -105,6 +105,8 @@ pub struct BatchSpec<'a> {
     pub law: &'a LawSpec,
     /// Relative tolerance on F_c.
     pub tolerance: f64,
+    /// A plate's bending stiffness D, N·m (`None`: the membrane).
+    pub bending_stiffness: Option<f64>,
 }
 
 /// Invert `measurements` in order; `on_row` gets each row as it is done
@@ -119,7 +121,7 @@ pub fn infer_batch(
     cancel: &Cancel,
     on_row: &mut dyn FnMut(&BatchRow),
 ) -> Result<BatchOutcome, AppError> {
-    let mut forward = Forward::new(spec.law, spec.tolerance)?;
+    let mut forward = Forward::new(spec.law, spec.tolerance, spec.bending_stiffness)?;
     let mut rows = Vec::with_capacity(measurements.len());
     let mut last: Option<(Guess, f64)> = None;
     for (index, m) in measurements.iter().enumerate() {

@@ -66,6 +66,9 @@ pub struct InferSpec {
     pub law: LawSpec,
     /// Relative tolerance on every F_c (default [`INFER_TOLERANCE`]).
     pub tolerance: f64,
+    /// A plate's bending stiffness D, N·m (exact; `None`: the membrane).
+    #[serde(default)]
+    pub bending_stiffness: Option<f64>,
 }
 
 impl InferSpec {
@@ -76,6 +79,9 @@ impl InferSpec {
     pub fn validate(&self) -> Result<(), AppError> {
         check_positive("force", self.force)?;
         check_non_negative("force_sigma", self.force_sigma)?;
+        if let Some(d) = self.bending_stiffness {
+            check_positive("bending_stiffness", d)?;
+        }
         let placeholder = match self.unknown {
             Unknown::TPre => 0.0,
             _ => 1.0,
@@ -117,7 +123,7 @@ impl InferSpec {
 pub fn infer(spec: &InferSpec) -> Result<InferReport, AppError> {
     let started = std::time::Instant::now();
     spec.validate()?;
-    let mut forward = Forward::new(&spec.law, spec.tolerance)?;
+    let mut forward = Forward::new(&spec.law, spec.tolerance, spec.bending_stiffness)?;
     let target = Target {
         unknown: spec.unknown,
         known: &spec.known,

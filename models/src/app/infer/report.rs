@@ -34,6 +34,8 @@ pub struct InferReport {
     pub lambda: f64,
     /// λ_E, λ_T, λ_p at the root (infinite: absent).
     pub sub: [f64; 3],
+    /// λ_D at the root, for a plate.
+    pub lambda_d: Option<f64>,
     /// The regime label of λ.
     pub regime: &'static str,
     /// F_c at the root, in units of πγR_s.
@@ -84,6 +86,7 @@ impl InferReport {
             gamma_dmt: classical / 2.0,
             gamma_jkr: classical,
             lambda: at.lambda,
+            lambda_d: at.lambda_d,
             sub: at.sub,
             regime: Regime::of(at.lambda).label(),
             f_c: at.f_c,
@@ -115,10 +118,17 @@ impl serde::Serialize for InferReport {
         m.serialize_entry(&format!("d{name}_dz0"), &finite(self.dvalue_dz0))?;
         m.serialize_entry("gamma_dmt", &self.gamma_dmt)?;
         m.serialize_entry("gamma_jkr", &self.gamma_jkr)?;
+        let structure = if self.lambda_d.is_some() {
+            "plate"
+        } else {
+            "membrane"
+        };
+        m.serialize_entry("structure", structure)?;
         m.serialize_entry("lambda", &self.lambda)?;
         m.serialize_entry("lambda_E", &self.sub[0])?;
         m.serialize_entry("lambda_T", &finite(self.sub[1]))?;
         m.serialize_entry("lambda_p", &finite(self.sub[2]))?;
+        m.serialize_entry("lambda_D", &self.lambda_d)?;
         m.serialize_entry("regime", self.regime)?;
         m.serialize_entry("F_c", &self.f_c)?;
         m.serialize_entry("F_c_error", &self.f_c_error)?;
