@@ -123,6 +123,7 @@ fn macro_si_input_is_its_dimensionless_equivalent() {
 fn a_cancelled_sweep_returns_the_points_computed_so_far() {
     let spec = SweepSpec {
         base: dimensionless(1.0, f64::INFINITY),
+        structure: Default::default(),
         law: LawSpec::Lj39,
         parameter: Swept::LambdaE,
         from: 0.2,

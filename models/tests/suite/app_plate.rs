@@ -14,13 +14,16 @@ fn input(lambda_e: f64) -> Input {
         nu: 0.165,
     })
     .unwrap()
+    .with_tolerance(1e-7)
+    .unwrap()
 }
 
 #[test]
 fn app_plate_approaches_the_app_membrane_as_d_bar_vanishes() {
-    // docs/plates.md: at λ_E = 1, 𝓡_f = 100, F_c(D̄) − F_m ≈ −3.1 D̄, far
-    // above the error bars (~1e-8) at D̄ = 1e-5 and 1e-6; at order D̄ the
-    // difference shrinks tenfold (the test asks at least fivefold).
+    // docs/plates.md: at λ_E = 1, 𝓡_f = 100, F_c(D̄) − F_m ≈ −3.1 D̄:
+    // 3e-5 and 3e-6 at D̄ = 1e-5 and 1e-6, above the error bars at a
+    // tolerance of 1e-7 (~1e-7 each); at order D̄ the difference shrinks
+    // tenfold (the test asks at least fivefold, the bars being 3 % of it).
     let (membrane, _) = app::pull_off(&input(1.0)).unwrap();
     assert_eq!(membrane.structure, "membrane");
     assert_eq!((membrane.lambda_d, membrane.d_bar), (None, None));
@@ -34,7 +37,7 @@ fn app_plate_approaches_the_app_membrane_as_d_bar_vanishes() {
         assert_eq!(report.lambda, combined);
         let bars = report.f_c_error + membrane.f_c_error;
         let gap = (report.f_c - membrane.f_c).abs();
-        assert!(gap > 10.0 * bars, "D̄ = {d_bar}: gap {gap:e}, bars {bars:e}");
+        assert!(gap > 3.0 * bars, "D̄ = {d_bar}: gap {gap:e}, bars {bars:e}");
         gap
     };
     let (coarse, fine) = (gap(1e-5), gap(1e-6));

@@ -20,6 +20,7 @@ fn base() -> Dimensionless {
 fn rows((from, to, points): (f64, f64, usize), jobs: usize) -> Vec<String> {
     let spec = SweepSpec {
         base: base(),
+        structure: Default::default(),
         law: Default::default(),
         parameter: Swept::LambdaE,
         from,

@@ -193,7 +193,11 @@ fn a_bending_that_would_change_along_a_sweep_or_map_is_refused() {
         lambda_d: Some(3.0),
         ..dimensionless()
     };
-    let e = lambda_d.sweep(Swept::LambdaE, (1.0, 10.0, 3), &Brackets);
+    let swept = RawInput {
+        lambda_e: None,
+        ..lambda_d.clone()
+    };
+    let e = swept.sweep(Swept::LambdaE, (1.0, 10.0, 3), &Brackets);
     refused(
         e,
         "lambda_d",

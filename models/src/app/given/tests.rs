@@ -163,6 +163,7 @@ fn an_inversion_takes_z0_and_gamma_from_an_si_table() {
         unknown: Some(Unknown::Et),
         law: Some(format!("table:{}", path.display())),
         tol: None,
+        bending_stiffness: None,
     };
     let spec = raw.resolve(&Brackets, true).unwrap();
     approx::assert_relative_eq!(spec.known.z0, 0.3e-9, max_relative = 1e-10);

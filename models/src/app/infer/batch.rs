@@ -121,7 +121,7 @@ pub fn infer_batch(
     cancel: &Cancel,
     on_row: &mut dyn FnMut(&BatchRow),
 ) -> Result<BatchOutcome, AppError> {
-    let mut forward = Forward::new(spec.law, spec.tolerance, spec.bending_stiffness)?;
+    let mut forward = Forward::with_bending(spec.law, spec.tolerance, spec.bending_stiffness)?;
     let mut rows = Vec::with_capacity(measurements.len());
     let mut last: Option<(Guess, f64)> = None;
     for (index, m) in measurements.iter().enumerate() {

@@ -50,13 +50,26 @@ pub struct Forward {
 }
 
 impl Forward {
-    /// A forward model for `law` at relative tolerance `tolerance` on F_c,
-    /// of a plate of bending stiffness `bending` (N·m) if given.
+    /// A forward model of the membrane for `law` at relative tolerance
+    /// `tolerance` on F_c.
+    ///
+    /// # Errors
+    /// [`AppError`] for a law that cannot be built.
+    pub fn new(law: &LawSpec, tolerance: f64) -> Result<Self, AppError> {
+        Self::with_bending(law, tolerance, None)
+    }
+
+    /// [`Forward::new`], of a plate of bending stiffness `bending` (N·m)
+    /// if given.
     ///
     /// # Errors
     /// [`AppError`] for a law that cannot be built or a bending stiffness
     /// that is not positive and finite.
-    pub fn new(law: &LawSpec, tolerance: f64, bending: Option<f64>) -> Result<Self, AppError> {
+    pub fn with_bending(
+        law: &LawSpec,
+        tolerance: f64,
+        bending: Option<f64>,
+    ) -> Result<Self, AppError> {
         let (built, scheme) = (law.build()?, Scheme::Collocation);
         let warm = match bending {
             None => {

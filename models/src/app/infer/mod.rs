@@ -123,7 +123,7 @@ impl InferSpec {
 pub fn infer(spec: &InferSpec) -> Result<InferReport, AppError> {
     let started = std::time::Instant::now();
     spec.validate()?;
-    let mut forward = Forward::new(&spec.law, spec.tolerance, spec.bending_stiffness)?;
+    let mut forward = Forward::with_bending(&spec.law, spec.tolerance, spec.bending_stiffness)?;
     let target = Target {
         unknown: spec.unknown,
         known: &spec.known,
