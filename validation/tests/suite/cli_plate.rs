@@ -96,7 +96,7 @@ fn toml_bending_takes_units_and_the_text_names_the_plate() {
     let nm = write(
         &dir,
         "nm.toml",
-        &format!("{si}bending_stiffness = \"2.243047287e-19 N m\"\n"),
+        &format!("{si}bending_stiffness = \"2.2430472876e-19 N m\"\n"),
     );
     let w = json(&["run", &nm, "--json"]);
     assert!((w["D_bar"].as_f64().unwrap() - d_bar).abs() < 1e-12 * d_bar);
