@@ -49,6 +49,7 @@ fn cases() -> Vec<(&'static str, InferSpec)> {
         unknown: Unknown::Gamma,
         law: LawSpec::default(),
         tolerance: INFER_TOLERANCE,
+        bending_stiffness: None,
     };
     let yu1 = SiInput {
         et: 680.0,
