@@ -8,6 +8,7 @@
 //!   traction law (§4, Appendix B), with its pull-off force;
 //! * [`bradley`]: the rigid Bradley limit and the pressurized Bradley model;
 //! * [`tabor`]: the generalized Tabor parameter λ and its sub-parameters;
+//! * [`tabor_plate`]: the bending Tabor parameter λ_D of a plate;
 //! * [`traction`]: traction–separation laws, one file each;
 //! * [`structure`]: what a membrane (or a plate) contributes to [`micro`];
 //! * [`app`]: the application layer (typed inputs and results, the jobs),
@@ -28,4 +29,5 @@ pub mod jkr;
 pub mod micro;
 pub mod structure;
 pub mod tabor;
+pub mod tabor_plate;
 pub mod traction;

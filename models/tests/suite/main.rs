@@ -10,6 +10,7 @@ mod laws;
 mod map;
 mod micro;
 mod plate;
+mod plate_limit;
 mod plate_macro;
 mod plate_stretch;
 mod si_table;

@@ -225,6 +225,18 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Draw a study figure of tabor's own (CSV, SVG, report.md): `plate`.
+    Figure {
+        /// The figure.
+        #[arg(value_enum)]
+        figure: crate::figure::plate::Which,
+        /// Output directory.
+        #[arg(long, default_value = "tabor-out/figure")]
+        out: PathBuf,
+        /// Parallel jobs; default: all cores.
+        #[arg(long)]
+        jobs: Option<usize>,
+    },
 }
 
 /// Dimensionless (`--lambda-e … --rf-bar …`) or SI (`--et … --gamma … --rs … --rf … --z0 …`)

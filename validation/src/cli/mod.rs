@@ -135,6 +135,11 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
             output::check_dir(&out, Some("--out"))?;
             reproduce::job::run(figure, &out, jobs, json)
         }
+        Command::Figure { figure, out, jobs } => {
+            let jobs = tabor_models::app::jobs(jobs).map_err(|e| named(e.into()))?;
+            output::check_dir(&out, Some("--out"))?;
+            crate::figure::plate::run(figure, &out, jobs)
+        }
     }
 }
 

@@ -2,11 +2,12 @@
 //! decade labels of log axes, SVG text escaping and writing a finished
 //! SVG (or HTML) text safely. [`heatmap`] draws maps (with [`contour`]'s
 //! level lines); [`crate::plot`] draws line plots; [`html`] writes the
-//! one-page reports.
+//! one-page reports; [`plate`] is `tabor figure plate`.
 
 pub mod contour;
 pub mod heatmap;
 pub mod html;
+pub mod plate;
 
 use std::io::Write;
 use std::path::Path;

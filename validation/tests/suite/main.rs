@@ -16,6 +16,7 @@ mod fig3;
 mod fig4;
 mod fig6;
 mod fig7;
+mod figure_plate;
 mod input_corpus;
 mod macro_micro;
 mod report_browser;
