@@ -85,7 +85,10 @@ mod tests {
         let bending = d / (si.et * si.z0 * si.z0);
         let rescaled = lambda_d(si.lambda_e(), bending);
         let direct = lambda_d_si(si.gamma, si.rs, d);
-        assert!((rescaled / direct - 1.0).abs() < 1e-12, "{rescaled} {direct}");
+        assert!(
+            (rescaled / direct - 1.0).abs() < 1e-12,
+            "{rescaled} {direct}"
+        );
         let k = kappa_hat(direct);
         let expected = si.rs * (2.0 * si.gamma / d).sqrt();
         assert!((k / expected - 1.0).abs() < 1e-12);

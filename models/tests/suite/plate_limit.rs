@@ -69,5 +69,8 @@ fn micro_plate_approaches_the_macro_plate_at_the_measured_rate() {
     // over λ_E = 1 … 31.6: the gap must fall at p within that spread ± 0.05
     // (estimates ~1e-7 move p by < 1e-5).
     let p = 2.0 * (gaps[0] / gaps[1]).log10();
-    assert!(gaps[1] > 0.0 && (0.60..0.75).contains(&p), "gaps {gaps:?}, p {p}");
+    assert!(
+        gaps[1] > 0.0 && (0.60..0.75).contains(&p),
+        "gaps {gaps:?}, p {p}"
+    );
 }

@@ -16,7 +16,11 @@ fn the_combined_lambda_brings_plates_near_the_membrane_curve() {
         .to_vec();
     let solve = |p: &Point| Done {
         point: *p,
-        outcome: Some(p.pull_off().map(|(x, _)| (x.f_c, x.f_c_error)).map_err(|e| e.to_string())),
+        outcome: Some(
+            p.pull_off()
+                .map(|(x, _)| (x.f_c, x.f_c_error))
+                .map_err(|e| e.to_string()),
+        ),
     };
     // The membranes exactly at each plate's λ(1) and at λ_E = 1.
     let mut membranes: Vec<Done> = plates

@@ -39,7 +39,11 @@ pub fn macro_of(lambda_e: f64, bending: f64, rf_bar: f64) -> (MacroInput, f64) {
 ///
 /// # Errors
 /// [`JobError`] for a failed solve or no force maximum on the branch.
-pub fn fvk_pull_off(input: MacroInput, bending: f64, reach: f64) -> Result<(f64, f64, f64), JobError> {
+pub fn fvk_pull_off(
+    input: MacroInput,
+    bending: f64,
+    reach: f64,
+) -> Result<(f64, f64, f64), JobError> {
     let rf = input.rs_bar() / input.alpha;
     let a_max = reach * rf;
     let plate = MacroPlate {
@@ -50,7 +54,9 @@ pub fn fvk_pull_off(input: MacroInput, bending: f64, reach: f64) -> Result<(f64,
         intervals: 100,
         a_max,
     };
-    let p = MacroProblem::plate(input, plate, mesh)?.branch(a_max)?.pull_off;
+    let p = MacroProblem::plate(input, plate, mesh)?
+        .branch(a_max)?
+        .pull_off;
     Ok((p.f_c, p.f_c_error, p.a_c / rf))
 }
 
@@ -112,7 +118,12 @@ pub fn limit_alpha() -> f64 {
 /// The micro plate of level λ_E at fixed Γ = [`GAMMA`], α, κ̂.
 pub fn limit_point(lambda_e: f64, alpha: f64, kappa: f64) -> Point {
     let rf = (lambda_e / GAMMA.sqrt()).sqrt() / alpha;
-    Point::new(lambda_e, f64::INFINITY, rf, Some(2.0 * lambda_e * lambda_e / (kappa * kappa)))
+    Point::new(
+        lambda_e,
+        f64::INFINITY,
+        rf,
+        Some(2.0 * lambda_e * lambda_e / (kappa * kappa)),
+    )
 }
 
 /// The macro plate of the micro → macro runs at κ̂: `(F_c, estimate)`.

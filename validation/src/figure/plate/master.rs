@@ -7,7 +7,14 @@ use super::points::{Done, Point};
 /// The master curve's λ_E grid: 6 points per decade, 10⁻³ … 10³.
 pub fn grid() -> Vec<Point> {
     (0..=36)
-        .map(|k| Point::new(10f64.powf(-3.0 + k as f64 / 6.0), f64::INFINITY, 100.0, None))
+        .map(|k| {
+            Point::new(
+                10f64.powf(-3.0 + k as f64 / 6.0),
+                f64::INFINITY,
+                100.0,
+                None,
+            )
+        })
         .collect()
 }
 

@@ -8,6 +8,7 @@
 
 pub mod draw;
 pub mod graphene;
+mod macro_parts;
 pub mod macro_plate;
 pub mod master;
 mod parts;

@@ -63,7 +63,13 @@ impl Point {
             None => solved(&MicroProblem::rescaled(Lj39, &self.input, spacing, scheme)?),
             Some(bending) => {
                 let plate = Plate { bending };
-                solved(&MicroProblem::rescaled_with(Lj39, plate, &self.input, spacing, scheme)?)
+                solved(&MicroProblem::rescaled_with(
+                    Lj39,
+                    plate,
+                    &self.input,
+                    spacing,
+                    scheme,
+                )?)
             }
         }
     }
@@ -100,7 +106,11 @@ impl Done {
 ///
 /// # Errors
 /// [`JobError::Input`] if the thread pool cannot be built.
-pub fn solve_all(points: &[Point], jobs: usize, progress: &Progress) -> Result<Vec<Done>, JobError> {
+pub fn solve_all(
+    points: &[Point],
+    jobs: usize,
+    progress: &Progress,
+) -> Result<Vec<Done>, JobError> {
     progress.bar.inc_length(points.len() as u64);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.max(1))

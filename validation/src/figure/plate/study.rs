@@ -12,12 +12,19 @@ pub const MAP_LAMBDA_E: [f64; 6] = [0.1, 0.316_227_8, 1.0, 3.162_278, 10.0, 31.6
 
 /// The map's λ_D: half decades 10⁻² … 10⁴ (increasing).
 pub fn map_lambda_d() -> Vec<f64> {
-    (0..=12).map(|k| 10f64.powf(-2.0 + 0.5 * k as f64)).collect()
+    (0..=12)
+        .map(|k| 10f64.powf(-2.0 + 0.5 * k as f64))
+        .collect()
 }
 
 /// The plate with λ_E and λ_D (D̄ = λ_E²/λ_D).
 fn plate(lambda_e: f64, lambda_t: f64, rf_bar: f64, lambda_d: f64) -> Point {
-    Point::new(lambda_e, lambda_t, rf_bar, Some(lambda_e * lambda_e / lambda_d))
+    Point::new(
+        lambda_e,
+        lambda_t,
+        rf_bar,
+        Some(lambda_e * lambda_e / lambda_d),
+    )
 }
 
 /// The map (𝓡_f = 100, no pretension), row by row in λ_D.

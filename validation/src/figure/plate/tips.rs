@@ -108,7 +108,12 @@ pub fn graphene_part(
 }
 
 /// The Yu et al. tips: λ_D per group and Fig 8b on the bending-aware λ.
-fn yu_part(ctx: &Context, master: &Master, weight: f64, report: &mut String) -> Result<(), JobError> {
+fn yu_part(
+    ctx: &Context,
+    master: &Master,
+    weight: f64,
+    report: &mut String,
+) -> Result<(), JobError> {
     let tips = tips()?;
     let _ = writeln!(
         report,
@@ -116,7 +121,9 @@ fn yu_part(ctx: &Context, master: &Master, weight: f64, report: &mut String) -> 
         tips.len()
     );
     let range = |v: Vec<f64>| {
-        let (lo, hi) = v.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+        let (lo, hi) = v
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
         format!("{lo:.3}–{hi:.3}")
     };
     for g in 1..=6 {
@@ -132,7 +139,12 @@ fn yu_part(ctx: &Context, master: &Master, weight: f64, report: &mut String) -> 
             report,
             "| {g} | {} | {} | {} | {} | {} | {:.2e} |",
             group[0].layers,
-            range(group.iter().map(|t| t.lambdas[0].membrane_lambda()).collect()),
+            range(
+                group
+                    .iter()
+                    .map(|t| t.lambdas[0].membrane_lambda())
+                    .collect()
+            ),
             range(group.iter().map(|t| t.lambdas[0].lambda_t).collect()),
             range(group.iter().map(|t| t.lambdas[0].lambda_d).collect()),
             range(group.iter().map(|t| t.lambdas[1].lambda_d).collect()),
@@ -146,7 +158,10 @@ fn yu_part(ctx: &Context, master: &Master, weight: f64, report: &mut String) -> 
     let slipping = on(&|t| t.lambdas[0].lambda(1.0));
     let coupled = on(&|t| t.lambdas[1].lambda(1.0));
     let coupled_fit = on(&|t| t.lambdas[1].lambda(weight));
-    let _ = writeln!(report, "\nDistance of the measured F_c to the master curve:\n");
+    let _ = writeln!(
+        report,
+        "\nDistance of the measured F_c to the master curve:\n"
+    );
     for (name, pts) in [
         ("λ (4.18)", &membrane),
         ("λ(c = 1), D slipping", &slipping),
@@ -170,7 +185,11 @@ fn yu_part(ctx: &Context, master: &Master, weight: f64, report: &mut String) -> 
     let series = [
         markers("Yu et al. on λ (4.18)".into(), every(&membrane), 0),
         markers("on λ(c = 1), D = L³D₁".into(), every(&coupled), 1),
-        line("membrane F_c(λ), 𝓡_f = 100".into(), master.points.clone(), 5),
+        line(
+            "membrane F_c(λ), 𝓡_f = 100".into(),
+            master.points.clone(),
+            5,
+        ),
     ];
     let plot = Plot {
         file: "plate_fig8b_bending.svg",
