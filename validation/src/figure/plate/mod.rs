@@ -69,13 +69,14 @@ fn plate(dir: &Path, jobs: usize) -> Result<(), JobError> {
     let _ = writeln!(report, "\nRun time {seconds:.1} s on {jobs} threads.");
     let path = dir.join("report.md");
     write_text(&path, &report)?;
-    outcome?;
-    println!("wrote {} ({seconds:.1} s)", path.display());
+    // A part cut short may fail on what it lacks: the interruption is the news.
     if interrupt::requested() {
         return Err(JobError::Interrupted(format!(
             "interrupted; {} covers the parts finished before",
             path.display()
         )));
     }
+    outcome?;
+    println!("wrote {} ({seconds:.1} s)", path.display());
     Ok(())
 }

@@ -131,10 +131,11 @@ fn study_part(
     let plates: Vec<&Done> = done.iter().filter(|d| d.point.bending.is_some()).collect();
     let _ = writeln!(
         report,
-        "## The collapse on the combined λ\n\n{} plates and {} membranes ({} failed); spread of F_c around the membrane's master curve F_c(λ) (𝓡_f = 100, `master.csv`):\n",
+        "## The collapse on the combined λ\n\n{} plates and {} membranes ({} failed, {} not run); spread of F_c around the membrane's master curve F_c(λ) (𝓡_f = 100, `master.csv`):\n",
         plates.len(),
         done.len() - plates.len(),
-        failed
+        failed,
+        done.iter().filter(|d| d.outcome.is_none()).count()
     );
     let _ = writeln!(report, "| points on | spread |\n|---|---|");
     let _ = writeln!(
