@@ -212,6 +212,32 @@ fn draw_legend(
     Ok(())
 }
 
+/// The label of the tick at `v = log10 x` on a log axis: a decade as `10⁻³`;
+/// with `between` also `2·10^k` and `5·10^k` (their ticks, a tenth of a
+/// decade apart, sit within 0.3 % of them), written as plain numbers
+/// (`0.2`, `5`, `20`); nothing elsewhere.
+fn log_tick_label(v: f64, between: bool) -> String {
+    let k = v.floor();
+    let fraction = v - k;
+    if (v - v.round()).abs() < 1e-9 {
+        return decade_label(v.round() as i32);
+    }
+    if !between {
+        return String::new();
+    }
+    let mantissa = if (fraction - 0.3).abs() < 1e-6 {
+        2.0
+    } else if (fraction - 0.7).abs() < 1e-6 {
+        5.0
+    } else {
+        return String::new();
+    };
+    let value = mantissa * 10f64.powi(k as i32);
+    // Rounded to the digits the power of ten needs, so `0.2`, not `0.2000000001`.
+    let digits = (-(k as i32)).max(0) as usize;
+    format!("{value:.digits$}")
+}
+
 /// Write an SVG line plot with optional log x axis, dashed reference
 /// levels, marked points and a legend column beside the data.
 ///
@@ -247,20 +273,21 @@ pub fn line_plot(
         .y_label_area_size(64)
         .build_cartesian_2d(x0..x1, (y0 - pad)..(y1 + pad))
         .map_err(err)?;
-    let log_label = |v: &f64| {
-        if (v - v.round()).abs() < 1e-9 {
-            decade_label(v.round() as i32)
-        } else {
-            String::new()
-        }
-    };
+    // Under two decades the decades alone leave the axis nearly bare: ticks
+    // every tenth of a decade, labelled at 1, 2 and 5 times a power of ten.
+    let few_decades = x1 - x0 < 2.0;
+    let log_label = |v: &f64| log_tick_label(*v, few_decades);
     let linear_label = |v: &f64| format!("{v}");
     let x_format: &dyn Fn(&f64) -> String = if axes.x_log {
         &log_label
     } else {
         &linear_label
     };
-    let decades = ((x1 - x0).ceil() as usize + 1).clamp(2, 12);
+    let decades = if few_decades {
+        ((x1 - x0) * 10.0).ceil() as usize + 1
+    } else {
+        ((x1 - x0).ceil() as usize + 1).clamp(2, 12)
+    };
     let mut mesh = chart.configure_mesh();
     mesh.x_desc(axes.x_label)
         .y_desc(axes.y_label)
@@ -357,6 +384,16 @@ mod tests {
         assert_eq!(labels, ["Bradley limit 2", "a", "authors", "b"]);
         assert_eq!(entries[2].2, None);
         assert_eq!(entries[3].2, Some(1));
+    }
+
+    #[test]
+    fn short_log_axes_label_two_and_five() {
+        let labels: Vec<String> = [-1.0, -0.7, -0.3, -0.2, 0.0, 0.30000000000000004, 0.7, 1.3]
+            .iter()
+            .map(|&v| log_tick_label(v, true))
+            .collect();
+        assert_eq!(labels, ["10⁻¹", "0.2", "0.5", "", "10⁰", "2", "5", "20"]);
+        assert_eq!(log_tick_label(0.3, false), "");
     }
 
     #[test]

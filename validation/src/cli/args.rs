@@ -203,6 +203,9 @@ pub enum Command {
         /// The batch's SVG of the inferred value against lambda.
         #[arg(long)]
         svg: Option<PathBuf>,
+        /// The batch's HTML report (default: --out with the extension .html).
+        #[arg(long)]
+        html: Option<PathBuf>,
         /// Relative tolerance on every F_c (default 1e-6, as pulloff).
         #[arg(long, allow_hyphen_values = true)]
         tol: Option<f64>,

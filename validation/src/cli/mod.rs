@@ -105,6 +105,7 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
             batch,
             out,
             svg,
+            html,
             tol,
             json,
         } => {
@@ -115,9 +116,13 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
                         batch: &batch,
                         out: out.as_deref(),
                         svg: svg.as_deref(),
+                        html: html.as_deref(),
                     };
                     infer_batch::run(&raw, &files, json)
                 }
+                None if html.is_some() => Err(JobError::Input(
+                    "--html needs --batch FILE.csv (a single --force prints its result)".into(),
+                )),
                 None => infer::run(&raw, (out, svg), json, Naming::Cli),
             }
         }

@@ -2,8 +2,8 @@
 //! inversion per measurement ([`crate::infer_csv`]), streamed to a CSV that
 //! replaces its target only at the end (finished or interrupted: the rows
 //! done are kept; a batch stopped before its first row leaves the target
-//! as it was), the group summary on stdout, and an SVG of the unknown
-//! against λ.
+//! as it was), the group summary on stdout, an SVG of the unknown
+//! against λ, and an HTML report (the group table and the SVG inline).
 
 use std::path::Path;
 
@@ -11,6 +11,7 @@ use tabor_models::app::infer::Field;
 use tabor_models::app::{self, BatchOutcome, BatchRow, BatchSpec};
 
 use crate::exit::JobError;
+use crate::figure::html::{Figure, Report, Table, Verdict};
 use crate::infer_input::RawInfer;
 use crate::interrupt;
 use crate::jobs::pulloff::print_json;
@@ -26,6 +27,8 @@ pub struct Files<'a> {
     pub out: Option<&'a Path>,
     /// The SVG output.
     pub svg: Option<&'a Path>,
+    /// The HTML report (default: `out` with the extension `.html`).
+    pub html: Option<&'a Path>,
 }
 
 /// Run the batch.
@@ -52,6 +55,10 @@ pub fn run(raw: &RawInfer, files: &Files, json: bool) -> Result<(), JobError> {
     if let Some(svg) = files.svg {
         check_writable(svg, Some("--svg"))?;
     }
+    let html = files
+        .html
+        .map_or_else(|| out.with_extension("html"), Path::to_path_buf);
+    check_writable(&html, Some("--html"))?;
     let name = spec.unknown.field().name();
     let mut file = CsvOut::create(out, Some("--out"))?;
     let header = [
@@ -117,9 +124,26 @@ pub fn run(raw: &RawInfer, files: &Files, json: bool) -> Result<(), JobError> {
         )));
     }
     file.commit()?;
-    if let Some(svg) = files.svg {
-        draw(svg, &outcome, name).map_err(JobError::Output)?;
+    let svg = match files.svg {
+        Some(svg) => svg.to_path_buf(),
+        // Drawn for the report only.
+        None => std::env::temp_dir().join(format!("tabor-infer-{}.svg", std::process::id())),
+    };
+    draw(&svg, &outcome, name).map_err(JobError::Output)?;
+    let figure = std::fs::read_to_string(&svg)
+        .map_err(|e| JobError::Output(format!("{}: {e}", svg.display())));
+    if files.svg.is_none() {
+        let _ = std::fs::remove_file(&svg);
     }
+    let figure = Figure {
+        caption: files
+            .svg
+            .map_or("the inferred values against λ".into(), |p| {
+                p.display().to_string()
+            }),
+        svg: figure?,
+    };
+    html_report(&outcome, (name, started), figure).write(&html)?;
     report(&outcome, (name, out, started), json)?;
     let failed = outcome.rows.iter().filter(|r| r.error.is_some()).count();
     if outcome.cancelled {
@@ -176,9 +200,95 @@ fn report(
     Ok(())
 }
 
+/// The HTML page: what was run, the group table (the unknown's mean and
+/// spread, the assumed value, the classical γ, λ and F_c), the figure.
+fn html_report(
+    outcome: &BatchOutcome,
+    (name, started): (&str, std::time::Instant),
+    figure: Figure,
+) -> Report {
+    let symbol = unknown_symbol(name);
+    let failed: Vec<&BatchRow> = outcome.rows.iter().filter(|r| r.error.is_some()).collect();
+    let mut summary = vec![format!(
+        "{} rows, {} failed, {} pull-offs, {:.1} s{}",
+        outcome.rows.len(),
+        failed.len(),
+        outcome.pull_offs,
+        started.elapsed().as_secs_f64(),
+        if outcome.cancelled {
+            " (interrupted)"
+        } else {
+            ""
+        }
+    )];
+    if let Some(first) = failed.first() {
+        summary.push(format!(
+            "first failure: row {} (line {}): {}",
+            first.index,
+            first.index + 2,
+            first.error.as_deref().unwrap_or("")
+        ));
+    }
+    summary.push(
+        "γ_DMT = F/(2πR_s) and γ_JKR = F/(πR_s) invert the classical formulas for the same rows; \
+         the spread is the standard deviation over the group's rows"
+            .into(),
+    );
+    let table = Table {
+        header: [
+            "group",
+            "rows",
+            &format!("{symbol}, mean"),
+            "spread",
+            "assumed",
+            "γ_DMT",
+            "γ_JKR",
+            "λ",
+            "F_c / (πγR_s)",
+        ]
+        .map(String::from)
+        .to_vec(),
+        rows: outcome
+            .groups
+            .iter()
+            .map(|g| {
+                let cells = vec![
+                    g.group.clone(),
+                    g.rows.to_string(),
+                    format!("{:.5}", g.mean),
+                    format!("{:.5}", g.spread),
+                    g.assumed.map_or("-".into(), |a| format!("{a:.4}")),
+                    format!("{:.5}", g.gamma_dmt),
+                    format!("{:.5}", g.gamma_jkr),
+                    format!("{:.3}", g.lambda),
+                    format!("{:.4}", g.f_c),
+                ];
+                (cells, Verdict::Plain)
+            })
+            .collect(),
+    };
+    Report {
+        title: format!("tabor infer --batch: {symbol} from each pull-off force"),
+        summary,
+        figures: vec![figure],
+        table,
+    }
+}
+
+/// The unknown as the paper writes it.
+fn unknown_symbol(name: &str) -> String {
+    match name {
+        "gamma" => "γ".into(),
+        "et" => "Et".into(),
+        "t_pre" => "T_pre".into(),
+        other => other.into(),
+    }
+}
+
 /// The SVG: each group's rows as markers (the unknown against λ, log λ),
 /// its assumed value as a dashed line over the group's λ range.
 fn draw(path: &Path, outcome: &BatchOutcome, name: &str) -> Result<(), String> {
+    let symbol = unknown_symbol(name);
     let mut series = Vec::new();
     for (k, g) in outcome.groups.iter().enumerate() {
         let rows: Vec<&BatchRow> = outcome
@@ -188,10 +298,7 @@ fn draw(path: &Path, outcome: &BatchOutcome, name: &str) -> Result<(), String> {
             .collect();
         let points: Vec<(f64, f64)> = rows.iter().map(|r| (r.lambda, r.value)).collect();
         series.push(Series {
-            label: format!(
-                "group {}: {name} = {:.4} ± {:.4}",
-                g.group, g.mean, g.spread
-            ),
+            label: format!("group {}: {:.4} ± {:.4}", g.group, g.mean, g.spread),
             segments: vec![points],
             style: Style::Markers,
             color: k,
@@ -202,8 +309,9 @@ fn draw(path: &Path, outcome: &BatchOutcome, name: &str) -> Result<(), String> {
                 .iter()
                 .map(|r| r.lambda)
                 .fold(f64::NEG_INFINITY, f64::max);
+            // One grey legend entry for every group's dashed line.
             series.push(Series {
-                label: format!("group {}: assumed {a:.4}", g.group),
+                label: format!("assumed {symbol} (dashed)"),
                 segments: vec![vec![(lo, a), (hi, a)]],
                 style: Style::Dashed,
                 color: k,
@@ -216,7 +324,7 @@ fn draw(path: &Path, outcome: &BatchOutcome, name: &str) -> Result<(), String> {
         format!("{name} (N/m)")
     };
     let axes = Axes {
-        title: &format!("{name} inferred from each pull-off force (full model)"),
+        title: &format!("{symbol} inferred from each pull-off force (full model)"),
         x_label: "Tabor parameter λ",
         y_label: &y_label,
         x_log: true,

@@ -1,5 +1,6 @@
 //! The HTML reports in a real browser (headless Chromium): a small
-//! `tabor map` and `tabor reproduce fig3` write `report.html` pages that
+//! `tabor map`, `tabor infer --batch` on three Yu et al. rows and
+//! `tabor reproduce fig3` write `report.html` pages that
 //! must load without console messages (they have no scripts, so any
 //! message is an error: a malformed inline SVG, a missing resource), hold
 //! every figure the run wrote, and render (a screenshot is kept in the
@@ -142,6 +143,30 @@ fn reports_load_in_a_browser_with_every_figure() {
     ]);
     assert_eq!(code, 0, "{err}");
     check_page(&browser, &dir.join("map.html"), 1, &dir.join("map.png"));
+    let yu = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/reference/fig8b_experiments_Yu.csv"
+    ))
+    .unwrap();
+    let rows: Vec<&str> = yu.lines().take(4).collect();
+    let measurements = dir.join("yu.csv");
+    std::fs::write(&measurements, rows.join("\n") + "\n").unwrap();
+    let (out, html) = (dir.join("gamma.csv"), dir.join("infer.html"));
+    let (code, _, err) = crate::common::tabor(&[
+        "infer",
+        "--batch",
+        measurements.to_str().unwrap(),
+        "--z0",
+        "1e-9",
+        "--out",
+        out.to_str().unwrap(),
+        "--html",
+        html.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(page.contains("<th>γ_DMT</th>"), "{page}");
+    check_page(&browser, &html, 1, &dir.join("infer.png"));
     let figures = dir.join("fig3");
     let (code, _, err) =
         crate::common::tabor(&["reproduce", "fig3", "--out", figures.to_str().unwrap()]);
