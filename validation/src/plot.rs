@@ -276,14 +276,27 @@ pub fn line_plot(
     // Under two decades the decades alone leave the axis nearly bare: ticks
     // every tenth of a decade, labelled at 1, 2 and 5 times a power of ten.
     let few_decades = x1 - x0 < 2.0;
-    let log_label = |v: &f64| log_tick_label(*v, few_decades);
+    // Under half a decade even those may all miss the axis: every tick is
+    // labelled with its value.
+    let narrow = x1 - x0 < 0.5;
+    let log_label = |v: &f64| {
+        if narrow {
+            let x = 10f64.powf(*v);
+            let digits = (2 - x.log10().floor() as i32).max(0) as usize;
+            format!("{x:.digits$}")
+        } else {
+            log_tick_label(*v, few_decades)
+        }
+    };
     let linear_label = |v: &f64| format!("{v}");
     let x_format: &dyn Fn(&f64) -> String = if axes.x_log {
         &log_label
     } else {
         &linear_label
     };
-    let decades = if few_decades {
+    let decades = if narrow {
+        6
+    } else if few_decades {
         ((x1 - x0) * 10.0).ceil() as usize + 1
     } else {
         ((x1 - x0).ceil() as usize + 1).clamp(2, 12)
