@@ -110,6 +110,7 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
             batch,
             out,
             svg,
+            html,
             tol,
             json,
         } => {
@@ -120,9 +121,13 @@ pub fn execute(cli: Cli) -> Result<(), JobError> {
                         batch: &batch,
                         out: out.as_deref(),
                         svg: svg.as_deref(),
+                        html: html.as_deref(),
                     };
                     infer_batch::run(&raw, &files, json)
                 }
+                None if html.is_some() => Err(JobError::Input(
+                    "--html needs --batch FILE.csv (a single --force prints its result)".into(),
+                )),
                 None => infer::run(&raw, (out, svg), json, Naming::Cli),
             }
         }
