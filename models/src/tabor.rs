@@ -6,10 +6,8 @@
 //!   `λ_p = γR_s/(Et p² R_f² z0³)^{1/3}` (4.17),
 //! * and the combined form (4.18)
 //!   `λ = 2 / (√((1/λ_p + 1/λ_T)² + (2/λ_E)²) + 1/λ_p + 1/λ_T)`.
-//! * For a plate of bending stiffness D (docs/plates.md), the bending
-//!   parameter `λ_D = γR_s²/D = λ_E²/D̄` ([`lambda_d`]) and, provisionally,
-//!   (4.18) with `1/λ_T` replaced by `1/λ_T + 1/λ_D`
-//!   ([`combined_lambda_with_bending`]).
+//! * A plate's bending parameter λ_D and its combined λ are in
+//!   [`crate::tabor_plate`].
 //!
 //! An absent pretension or pressure means an infinite sub-parameter.
 
@@ -170,36 +168,6 @@ pub fn combined_lambda(lambda_e: f64, lambda_t: f64, lambda_p: f64) -> f64 {
     2.0 / ((s * s + (2.0 / lambda_e).powi(2)).sqrt() + s)
 }
 
-/// The bending Tabor parameter `λ_D = γR_s²/D = λ_E²/D̄` of a plate with
-/// rescaled bending stiffness `D̄ = D/(Et z0²)`.
-///
-/// The adhesive traction `~γ/z0` over the interaction zone of width
-/// `√(R_s z0)` deflects a plate by `w ~ (γ/z0)(R_s z0)²/D = z0·γR_s²/D`,
-/// and `λ_D = w/z0`; equivalently bending acts like a tension
-/// `N_D = D/(R_s z0)` over that zone and `λ_D = γR_s/(N_D z0)` has λ_T's
-/// form (4.16). `κ̂ = R_s√(2γ/D) = √(2λ_D)` is the macro plate's group.
-pub fn lambda_d(lambda_e: f64, d_bar: f64) -> f64 {
-    lambda_e * lambda_e / d_bar
-}
-
-/// The rescaled bending stiffness `D̄ = λ_E²/λ_D` of a given λ_D (the
-/// inverse of [`lambda_d`]).
-pub fn d_bar_of_lambda_d(lambda_e: f64, lambda_d: f64) -> f64 {
-    lambda_e * lambda_e / lambda_d
-}
-
-/// The combined λ of a plate, provisionally (4.18) with bending acting as
-/// a tension: `1/λ_T` replaced by `1/λ_T + 1/λ_D`; (4.18) itself as
-/// `λ_D → ∞` (D → 0).
-pub fn combined_lambda_with_bending(
-    lambda_e: f64,
-    lambda_t: f64,
-    lambda_p: f64,
-    lambda_d: f64,
-) -> f64 {
-    combined_lambda(lambda_e, 1.0 / (1.0 / lambda_t + 1.0 / lambda_d), lambda_p)
-}
-
 /// Regime of a Tabor parameter (our classification, from Fig 4a: F_c > 1.76
 /// below λ = 0.1, F_c < 1.05 above λ = 10).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -304,26 +272,6 @@ mod tests {
                 "{direct} vs {combined}"
             );
         }
-    }
-
-    #[test]
-    fn bending_lambda_reduces_to_4_18_and_round_trips() {
-        // λ_D = ∞ (D = 0) is (4.18) exactly; a large λ_D approaches it as 1/λ_D.
-        let (e, t, p) = (3.0, 20.0, 50.0);
-        let membrane = combined_lambda(e, t, p);
-        assert_eq!(
-            combined_lambda_with_bending(e, t, p, f64::INFINITY),
-            membrane
-        );
-        let gap = |d: f64| (combined_lambda_with_bending(e, t, p, d) - membrane).abs();
-        assert!(gap(1e8) < 1e-6 && gap(1e9) < 0.11 * gap(1e8));
-        // Bending acts as a tension: λ_T = λ_D gives the same combination.
-        assert_eq!(
-            combined_lambda_with_bending(e, f64::INFINITY, p, t),
-            combined_lambda(e, t, p)
-        );
-        let d_bar = d_bar_of_lambda_d(e, lambda_d(e, 6.6e-4));
-        assert!((d_bar - 6.6e-4).abs() < 1e-15);
     }
 
     #[test]

@@ -27,6 +27,34 @@ pub fn lambda_d_si(gamma: f64, rs: f64, bending_stiffness: f64) -> f64 {
     gamma * rs * rs / bending_stiffness
 }
 
+/// The rescaled bending stiffness `D̄ = λ_E²/λ_D` of a given λ_D (the
+/// inverse of [`lambda_d`]).
+pub fn d_bar_of_lambda_d(lambda_e: f64, lambda_d: f64) -> f64 {
+    lambda_e * lambda_e / lambda_d
+}
+
+/// The weight `c` of bending in the combined λ: 1 as derived (bending as
+/// the tension `N_D`); the fitted 1.396 gained 2 % of rms spread and lost
+/// on the largest deviation (docs/plates.md), so it is not used.
+pub const BENDING_WEIGHT: f64 = 1.0;
+
+/// The combined λ of a plate: (4.18) with `1/λ_T → 1/λ_T + c/λ_D`,
+/// `c = `[`BENDING_WEIGHT`]; (4.18) itself as `λ_D → ∞` (D → 0).
+pub fn combined_lambda_with_bending(
+    lambda_e: f64,
+    lambda_t: f64,
+    lambda_p: f64,
+    lambda_d: f64,
+) -> f64 {
+    PlateLambdas {
+        lambda_e,
+        lambda_t,
+        lambda_p,
+        lambda_d,
+    }
+    .lambda(BENDING_WEIGHT)
+}
+
 /// The macro plate's group `κ̂ = √(2λ_D)` (= R_s√(2γ/D)).
 pub fn kappa_hat(lambda_d: f64) -> f64 {
     (2.0 * lambda_d).sqrt()
@@ -110,5 +138,25 @@ mod tests {
             ..l
         };
         assert!((stiff.lambda(2.0) / 0.5e-6 - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn bending_lambda_reduces_to_4_18_and_round_trips() {
+        // λ_D = ∞ (D = 0) is (4.18) exactly; a large λ_D approaches it as 1/λ_D.
+        let (e, t, p) = (3.0, 20.0, 50.0);
+        let membrane = combined_lambda(e, t, p);
+        assert_eq!(
+            combined_lambda_with_bending(e, t, p, f64::INFINITY),
+            membrane
+        );
+        let gap = |d: f64| (combined_lambda_with_bending(e, t, p, d) - membrane).abs();
+        assert!(gap(1e8) < 1e-6 && gap(1e9) < 0.11 * gap(1e8));
+        // Bending acts as a tension: λ_T = λ_D gives the same combination.
+        assert_eq!(
+            combined_lambda_with_bending(e, f64::INFINITY, p, t),
+            combined_lambda(e, t, p)
+        );
+        let d_bar = d_bar_of_lambda_d(e, lambda_d(e, 6.6e-4));
+        assert!((d_bar - 6.6e-4).abs() < 1e-15);
     }
 }

@@ -15,7 +15,7 @@ pub struct PullOffReport {
     /// `"membrane"` or `"plate"`.
     pub structure: &'static str,
     /// Combined λ: (4.18), for a plate with bending
-    /// ([`combined_lambda_with_bending`](crate::tabor::combined_lambda_with_bending)).
+    /// ([`combined_lambda_with_bending`](crate::tabor_plate::combined_lambda_with_bending)).
     pub lambda: f64,
     /// λ_E.
     #[serde(rename = "lambda_E")]

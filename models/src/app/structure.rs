@@ -8,7 +8,8 @@
 //! path is the same monomorphized code as before plates existed.
 
 use crate::error::{check_positive, ParameterError};
-use crate::tabor::{combined_lambda_with_bending, lambda_d, Dimensionless};
+use crate::tabor::Dimensionless;
+use crate::tabor_plate::{combined_lambda_with_bending, lambda_d};
 
 /// One electronvolt in joules (bending stiffnesses are quoted in eV).
 pub const ELECTRONVOLT: f64 = 1.602_176_634e-19;

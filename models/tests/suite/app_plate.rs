@@ -3,7 +3,8 @@
 //! the structure with λ_D and the combined λ with bending.
 
 use tabor_models::app::{self, Input, StructureChoice};
-use tabor_models::tabor::{combined_lambda_with_bending, Dimensionless};
+use tabor_models::tabor::Dimensionless;
+use tabor_models::tabor_plate::combined_lambda_with_bending;
 
 fn input(lambda_e: f64) -> Input {
     Input::from_dimensionless(Dimensionless {

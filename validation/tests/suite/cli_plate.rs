@@ -7,7 +7,8 @@ use serde_json::Value;
 use tabor_framework::prelude::Scheme;
 use tabor_models::micro::{MicroProblem, DEFAULT_SPACING};
 use tabor_models::structure::Plate;
-use tabor_models::tabor::{combined_lambda_with_bending, Dimensionless};
+use tabor_models::tabor::Dimensionless;
+use tabor_models::tabor_plate::combined_lambda_with_bending;
 use tabor_models::traction::Lj39;
 
 /// The JSON object `tabor args` prints (exit 0).

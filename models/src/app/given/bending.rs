@@ -136,7 +136,7 @@ impl RawInput {
                     ),
                 ))
             }
-            ("lambda_d", _) => crate::tabor::d_bar_of_lambda_d(d.lambda_e, self.lambda_d.unwrap_or(f64::NAN)),
+            ("lambda_d", _) => crate::tabor_plate::d_bar_of_lambda_d(d.lambda_e, self.lambda_d.unwrap_or(f64::NAN)),
             (_, None) => {
                 return Err(at(
                     key,
