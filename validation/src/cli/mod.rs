@@ -2,11 +2,13 @@
 //! an exit code (see [`crate::exit`]).
 
 mod args;
+mod params;
 
 use std::process::ExitCode;
 
-pub use args::{Cli, Command, InferParams, MacroParams, Params};
+pub use args::{Cli, Command};
 use clap::Parser;
+pub use params::{InferParams, MacroParams, Params};
 
 use crate::exit::{self, JobError};
 use crate::jobs::{bradley, curve, example, infer, infer_batch, macro_job, map, pulloff, sweep};
