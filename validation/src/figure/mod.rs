@@ -8,6 +8,9 @@ pub mod contour;
 pub mod heatmap;
 pub mod html;
 pub mod plate;
+mod ticks;
+
+pub use ticks::{decade_label, log_tick_label};
 
 use std::io::Write;
 use std::path::Path;
@@ -29,19 +32,6 @@ pub const OKABE_ITO: [(u8, u8, u8); 6] = [
 /// Colour `k` of [`OKABE_ITO`] (cycling).
 pub fn palette(k: usize) -> (u8, u8, u8) {
     OKABE_ITO[k % OKABE_ITO.len()]
-}
-
-/// `10^k` with a superscript exponent (`10⁻³`, `10⁰`, `10²`).
-pub fn decade_label(k: i32) -> String {
-    let digits: String = k
-        .to_string()
-        .chars()
-        .map(|c| match c {
-            '-' => '⁻',
-            d => ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'][d as usize - '0' as usize],
-        })
-        .collect();
-    format!("10{digits}")
 }
 
 /// A plain-text name as the paper writes it: `lambda_E`, `lambdaE` → `λ_E`,
