@@ -150,31 +150,40 @@ fn macro_curve(c: &mut Criterion) {
     group.finish();
 }
 
-/// Issue #4's targets: one pull-off at λ_E = 1, 𝓡_f = 100 (< 20 ms), and
-/// the 51-point λ_E sweep of Fig 4a (10⁻³ … 10², 𝓡_f = 100) on one core
-/// (< 1 s), each from nothing (homotopy, retraction, fold, refinement).
-fn micro_pull_off(c: &mut Criterion) {
-    use tabor_models::micro::{sweep, MicroProblem, DEFAULT_SPACING};
-    use tabor_models::tabor::Dimensionless;
-    let input = |lambda_e: f64| Dimensionless {
+/// The membrane of Fig 4a at `lambda_e`: 𝓡_f = 100, no pretension or
+/// pressure, ν = 0.165.
+fn fig4a_input(lambda_e: f64) -> tabor_models::tabor::Dimensionless {
+    tabor_models::tabor::Dimensionless {
         lambda_e,
         lambda_t: f64::INFINITY,
         lambda_p: f64::INFINITY,
         rf_bar: 100.0,
         nu: 0.165,
-    };
+    }
+}
+
+/// Issue #4's targets: one pull-off at λ_E = 1, 𝓡_f = 100 (< 20 ms), and
+/// the 51-point λ_E sweep of Fig 4a (10⁻³ … 10², 𝓡_f = 100) on one core
+/// (< 1 s), each from nothing (homotopy, retraction, fold, refinement).
+fn micro_pull_off(c: &mut Criterion) {
+    use tabor_models::micro::{sweep, MicroProblem, DEFAULT_SPACING};
     let mut group = c.benchmark_group("micro_pull_off");
     group.sample_size(20);
     group.bench_function("lambda_e_1", |b| {
         b.iter(|| {
-            MicroProblem::rescaled(Lj39, &input(1.0), DEFAULT_SPACING, Scheme::Collocation)
-                .unwrap()
-                .pull_off(&mut ())
-                .unwrap()
+            MicroProblem::rescaled(
+                Lj39,
+                &fig4a_input(1.0),
+                DEFAULT_SPACING,
+                Scheme::Collocation,
+            )
+            .unwrap()
+            .pull_off(&mut ())
+            .unwrap()
         })
     });
-    let inputs: Vec<Dimensionless> = (0..51)
-        .map(|i| input(10f64.powf(-3.0 + 5.0 * i as f64 / 50.0)))
+    let inputs: Vec<_> = (0..51)
+        .map(|i| fig4a_input(10f64.powf(-3.0 + 5.0 * i as f64 / 50.0)))
         .collect();
     group.sample_size(10);
     group.bench_function("fig4a_sweep_51_points", |b| {
@@ -188,21 +197,30 @@ fn micro_pull_off(c: &mut Criterion) {
     group.finish();
 }
 
+/// The warm-started sweep of `inputs` on `structure` (LJ 3-9, default spacing).
+fn sweep_on<S: tabor_models::structure::Structure>(
+    structure: &S,
+    inputs: &[tabor_models::tabor::Dimensionless],
+) -> Vec<tabor_models::micro::SweepPoint> {
+    use tabor_models::micro::{sweep_with, DEFAULT_SPACING};
+    sweep_with(
+        &Lj39,
+        structure,
+        inputs,
+        DEFAULT_SPACING,
+        Scheme::Collocation,
+        |_| true,
+    )
+    .unwrap()
+}
+
 /// Issue #17's targets: a plate pull-off in the transition regime
 /// (λ_E = 1, 𝓡_f = 100, D̄ = 0.1 and 1: κ̂ = 4.5 and 1.4) under 50 ms, and
 /// a plate sweep point at most 3× a membrane one (the same 11-point λ_E
 /// sweep, 10⁻² … 10², on both structures).
 fn micro_plate_pull_off(c: &mut Criterion) {
-    use tabor_models::micro::{sweep, sweep_with, MicroProblem, DEFAULT_SPACING};
+    use tabor_models::micro::{MicroProblem, DEFAULT_SPACING};
     use tabor_models::structure::Plate;
-    use tabor_models::tabor::Dimensionless;
-    let input = |lambda_e: f64| Dimensionless {
-        lambda_e,
-        lambda_t: f64::INFINITY,
-        lambda_p: f64::INFINITY,
-        rf_bar: 100.0,
-        nu: 0.165,
-    };
     let mut group = c.benchmark_group("micro_plate_pull_off");
     group.sample_size(10);
     for bending in [0.1, 1.0] {
@@ -211,7 +229,7 @@ fn micro_plate_pull_off(c: &mut Criterion) {
                 MicroProblem::rescaled_with(
                     Lj39,
                     Plate { bending },
-                    &input(1.0),
+                    &fig4a_input(1.0),
                     DEFAULT_SPACING,
                     Scheme::Collocation,
                 )
@@ -221,29 +239,14 @@ fn micro_plate_pull_off(c: &mut Criterion) {
             })
         });
     }
-    let inputs: Vec<Dimensionless> = (0..11)
-        .map(|i| input(10f64.powf(-2.0 + 4.0 * i as f64 / 10.0)))
+    let inputs: Vec<_> = (0..11)
+        .map(|i| fig4a_input(10f64.powf(-2.0 + 4.0 * i as f64 / 10.0)))
         .collect();
     group.bench_function("sweep_11_points_membrane", |b| {
-        b.iter(|| {
-            sweep(&Lj39, &inputs, DEFAULT_SPACING, Scheme::Collocation, |_| {
-                true
-            })
-            .unwrap()
-        })
+        b.iter(|| sweep_on(&Membrane, &inputs))
     });
     group.bench_function("sweep_11_points_plate_d_bar_0.1", |b| {
-        b.iter(|| {
-            sweep_with(
-                &Lj39,
-                &Plate { bending: 0.1 },
-                &inputs,
-                DEFAULT_SPACING,
-                Scheme::Collocation,
-                |_| true,
-            )
-            .unwrap()
-        })
+        b.iter(|| sweep_on(&Plate { bending: 0.1 }, &inputs))
     });
     group.finish();
 }

@@ -121,18 +121,8 @@ pub fn run(
     };
     let outcome = app::map(spec, jobs, cancel, &count).map_err(|e| named(e, axes))?;
     let failures: Vec<_> = outcome
-        .rows
-        .iter()
-        .flat_map(|r| {
-            r.points
-                .iter()
-                .enumerate()
-                .map(move |(c, p)| (r.index, c, p))
-        })
-        .filter_map(|(r, c, p)| {
-            let e = p.as_ref().err()?;
-            Some(json!({"x": outcome.xs[c], "y": outcome.ys[r], "error": e.to_string()}))
-        })
+        .failures()
+        .map(|(x, y, e)| json!({"x": x, "y": y, "error": e.to_string()}))
         .collect();
     let requested = spec.x.points * spec.y.points;
     let failure = failures.first().map(|f| {

@@ -110,6 +110,19 @@ pub struct MapOutcome {
     pub cancelled: bool,
 }
 
+impl MapOutcome {
+    /// The points that failed, row by row: `(x, y, error)`.
+    pub fn failures(&self) -> impl Iterator<Item = (f64, f64, &AppError)> + '_ {
+        self.rows.iter().flat_map(move |row| {
+            row.points.iter().enumerate().filter_map(move |(c, p)| {
+                p.as_ref()
+                    .err()
+                    .map(|e| (self.xs[c], self.ys[row.index], e))
+            })
+        })
+    }
+}
+
 impl MapSpec {
     /// Check the axes and every grid point (before any solve).
     ///

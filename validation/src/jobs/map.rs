@@ -184,19 +184,8 @@ fn write(
         .filter_map(|p| p.as_ref().ok());
     let n_computed = computed.clone().count();
     let failures: Vec<(f64, f64, String)> = outcome
-        .rows
-        .iter()
-        .flat_map(|r| {
-            r.points
-                .iter()
-                .enumerate()
-                .map(move |(c, p)| (r.index, c, p))
-        })
-        .filter_map(|(r, c, p)| {
-            p.as_ref()
-                .err()
-                .map(|e| (outcome.xs[c], outcome.ys[r], e.to_string()))
-        })
+        .failures()
+        .map(|(x, y, e)| (x, y, e.to_string()))
         .collect();
     if n_computed == 0 && failures.is_empty() {
         return Err(JobError::Interrupted(format!(
