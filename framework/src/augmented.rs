@@ -107,6 +107,22 @@ impl<M: Model> Model for Augmented<M> {
         }
     }
 
+    fn rhs_derivatives(
+        &self,
+        x: f64,
+        y: &[f64],
+        p: &[f64],
+        active: &[usize],
+        value: &mut [f64],
+        d: &mut [f64],
+    ) -> bool {
+        // Only a wrapper that adds nothing to `f` passes the inner route on.
+        self.inner.integrals() == 0
+            && self.singular.is_none()
+            && self.prescribed.is_empty()
+            && self.inner.rhs_derivatives(x, y, p, active, value, d)
+    }
+
     fn boundary<D: Scalar>(&self, ya: &[D], yb: &[D], p: &[D], r: &mut [D]) {
         let m = self.inner.states();
         let nb = self.inner.boundary_conditions();

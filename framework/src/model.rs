@@ -15,7 +15,9 @@
 //! *prescribed*, which adds the row `o = value` and frees one more parameter
 //! (this is how a displacement-controlled problem becomes force-controlled).
 //!
-//! There is no Jacobian method: the framework seeds dual numbers.
+//! There is no Jacobian to write: the framework seeds dual numbers. A model
+//! built on another one may route those duals more cheaply
+//! ([`Model::rhs_derivatives`]; the fold system does).
 //!
 //! # Singular centre
 //! Axisymmetric problems carry terms like `y'/x` at `x = 0`. tabor's choice is
@@ -100,6 +102,28 @@ pub trait Model {
     /// differences by `testing::check_jacobian`). Default: all states.
     fn read_states(&self) -> usize {
         self.states()
+    }
+
+    /// `f` and its derivatives at one point by a cheaper route than the
+    /// framework's one dual direction per column, for a model built on
+    /// another one (the fold system differentiates its variational equation
+    /// with duals as wide as its inner model instead of twice that): `value
+    /// = f(x, y, p)`, and `d` (row-major `m × (m + k)`, `k = active.len()`)
+    /// gets `∂f/∂y_j` in column `j` for every `j < read_states()` and
+    /// `∂f/∂p[active[s]]` in column `m + s`; its other columns are left as
+    /// they are. Return `false` (the default) to have the framework seed the
+    /// duals. The result must be the seeded one to rounding; it is checked
+    /// like any Jacobian by `testing::check_jacobian`.
+    fn rhs_derivatives(
+        &self,
+        _x: f64,
+        _y: &[f64],
+        _p: &[f64],
+        _active: &[usize],
+        _value: &mut [f64],
+        _d: &mut [f64],
+    ) -> bool {
+        false
     }
 
     /// The boundary residuals `r = g(y(a), y(b), p)`, `boundary_conditions()` of them.

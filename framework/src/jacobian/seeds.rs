@@ -12,7 +12,8 @@ use crate::model::Model;
 /// directions — the states `f` reads ([`Model::read_states`]), then the
 /// `k` active parameters at `active_values`; direction `t` is column `t`
 /// (a state) or `m + t − read` (a parameter) of `d`, whose other columns
-/// are left as they are (zero in a fresh buffer).
+/// are left as they are (zero in a fresh buffer). A model that routes its
+/// own duals ([`Model::rhs_derivatives`]) is asked first.
 pub(crate) fn rhs_derivatives<'a, M: Model, const N: usize>(
     model: &'a M,
     params: &[f64],
@@ -31,7 +32,14 @@ pub(crate) fn rhs_derivatives<'a, M: Model, const N: usize>(
     let mut y = vec![zero; m];
     let mut f = vec![zero; m];
     let units = Units::<N>::new();
+    let mut plain = params.to_vec();
+    for (&i, &v) in active.iter().zip(active_values) {
+        plain[i] = v;
+    }
     move |xv: f64, state: &[f64], value: &mut [f64], d: &mut [f64]| {
+        if model.rhs_derivatives(xv, state, &plain, active, value, d) {
+            return;
+        }
         for lo in (0..directions).step_by(N) {
             for (j, (yj, &v)) in y.iter_mut().zip(state).enumerate() {
                 if j < read {
