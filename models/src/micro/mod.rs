@@ -5,6 +5,7 @@
 
 mod bulge;
 mod checks;
+mod detour;
 mod mesh;
 mod model;
 mod parameters;

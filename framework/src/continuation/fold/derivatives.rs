@@ -2,8 +2,8 @@
 //!
 //! One evaluation of the inner `f` in `Dual<DualSVec>` (the outer dual
 //! along `(φ, φ_p)`, the inner one seeded on the states `f` reads and the
-//! parameters needed) gives `f` with `[f_y | f_p]` and the variation `f_y φ
-//! + f_p φ_p` with its derivatives in `y` and `p`. Every other block of the
+//! parameters needed) gives `f` with `[f_y | f_p]` and the variation
+//! `f_y φ + f_p φ_p` with its derivatives in `y` and `p`. Every other block of the
 //! extended Jacobian is one of these: the variation's derivative in `φ` is
 //! `f_y` and in `φ_p` is `f_p`, `f` does not depend on `φ`, and `ψ' = φ·φ`
 //! has `2φ`. Seeding the extended system directly would need twice the
