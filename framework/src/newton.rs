@@ -8,7 +8,12 @@
 //! has converged when the scaled step is below one (relative tolerance
 //! `relative_tolerance`, absolute floor `absolute_tolerance`) **and** every
 //! residual row is below `residual_tolerance` times the magnitude of the
-//! terms that cancel in it.
+//! terms that cancel in it. Steps are scaled by each unknown's typical
+//! magnitude ([`NonlinearSystem::step_scales`]): for a discretised BVP the
+//! largest magnitude of its state over the mesh, so a state passing through
+//! zero is held to `relative_tolerance` of its size, not to the absolute
+//! floor at the nodes where it is small (the monotonicity test is then not
+//! ruled by those nodes' rounding).
 //!
 //! **Jacobian reuse**: after a full step whose simplified correction shows a
 //! contraction `Θ = ‖Δ̄‖/‖Δ‖` below `jacobian_reuse`, the next iteration keeps
@@ -50,6 +55,16 @@ pub trait NonlinearSystem {
     fn row_location(&self, row: usize) -> RowLocation;
     /// Which unknown column `column` is.
     fn column_location(&self, column: usize) -> ColumnLocation;
+    /// `scales` = the typical magnitude of each unknown at `u`: a step is
+    /// measured against `absolute_tolerance + relative_tolerance · scale`.
+    /// Default `|u_i|`. A discretised BVP gives each state its largest
+    /// magnitude over the mesh, so that a state passing through zero is not
+    /// held to the absolute floor there (as COLNEW's tolerances are per
+    /// component, not per node).
+    fn step_scales(&self, u: &[f64], scales: &mut Vec<f64>) {
+        scales.clear();
+        scales.extend(u.iter().map(|x| x.abs()));
+    }
     /// The residual `r` at `u` has a non-finite row: which one and why.
     /// Default: the first such row. A discretised BVP names the row whose
     /// state's right-hand side is not finite first, and where.
@@ -71,7 +86,7 @@ pub trait NonlinearSystem {
 pub struct NewtonOptions {
     /// Maximum number of iterations (≥ 1).
     pub max_iterations: usize,
-    /// Relative step tolerance (> 0).
+    /// Relative step tolerance (> 0), against each unknown's typical magnitude.
     pub relative_tolerance: f64,
     /// Absolute step tolerance, the floor of the step weights (> 0).
     pub absolute_tolerance: f64,
@@ -168,14 +183,14 @@ impl NewtonOptions {
     }
 }
 
-/// Scaled RMS norm `sqrt(mean((v_j / (atol + rtol |u_j|))²))`, scaled at
-/// the iterate `u`.
-fn scaled_norm(v: &[f64], u: &[f64], options: &NewtonOptions) -> f64 {
+/// Scaled RMS norm `sqrt(mean((v_j / (atol + rtol s_j))²))`, with the
+/// scales `s` of the iterate ([`NonlinearSystem::step_scales`]).
+fn scaled_norm(v: &[f64], scales: &[f64], options: &NewtonOptions) -> f64 {
     let sum: f64 = v
         .iter()
-        .zip(u)
+        .zip(scales)
         .map(|(d, x)| {
-            let w = options.absolute_tolerance + options.relative_tolerance * x.abs();
+            let w = options.absolute_tolerance + options.relative_tolerance * x;
             (d / w).powi(2)
         })
         .sum();
@@ -253,6 +268,7 @@ fn iterate<S: NonlinearSystem>(
     let mut r_trial = vec![0.0; n];
     let mut simplified = vec![0.0; n];
     let mut magnitudes = Vec::new();
+    let mut scales = Vec::with_capacity(n);
     let mut reuse = false;
     let mut previous_step = f64::NAN;
     let mut chord_step: Option<Vec<f64>> = None;
@@ -295,7 +311,8 @@ fn iterate<S: NonlinearSystem>(
                 step
             }
         };
-        let step_norm = scaled_norm(&step, &u, options);
+        system.step_scales(&u, &mut scales);
+        let step_norm = scaled_norm(&step, &scales, options);
         report.step_norms.push(step_norm);
         if step_norm <= 1.0 && res_norm <= options.residual_tolerance.sqrt() {
             // In the region of quadratic convergence: take the full step and test the residual.
@@ -345,7 +362,7 @@ fn iterate<S: NonlinearSystem>(
                     // (NLEQ-ERR): scaled at the trial, a state passing
                     // near zero there would change the weights and fail
                     // good steps (the Fig 4a sweep: 1.57 → 1.2 s).
-                    let simplified_norm = scaled_norm(&simplified, &u, options);
+                    let simplified_norm = scaled_norm(&simplified, &scales, options);
                     contraction = simplified_norm / step_norm;
                     accepted =
                         simplified_norm <= (1.0 - damping / 4.0) * step_norm || step_norm <= 1.0;

@@ -133,21 +133,6 @@ pub enum ModelError {
         /// The steps taken (the budget).
         steps: usize,
     },
-    /// The start stalled at the asked λ_E and the detour from weaker
-    /// adhesion ([`crate::micro::WarmStart`]) failed on its way up.
-    #[error("{stalled}; reached from λ_E = {start:.4} by continuation, the pull-off got only to λ_E = {reached:.4} of {lambda_e:.4}: {reason}")]
-    DetourFailed {
-        /// The asked λ_E.
-        lambda_e: f64,
-        /// λ_E of the detour's start.
-        start: f64,
-        /// The largest λ_E it reached.
-        reached: f64,
-        /// The failure of the start at the asked λ_E.
-        stalled: Box<ModelError>,
-        /// The failure of the next point.
-        reason: Box<ModelError>,
-    },
     /// A computed pull-off failed a check that must hold for it: not a
     /// result, a solver failure.
     #[error("the computed pull-off failed the check `{check}`: {detail}")]

@@ -60,6 +60,9 @@ impl<S: NonlinearSystem> NonlinearSystem for Arclength<'_, S> {
     fn column_location(&self, column: usize) -> ColumnLocation {
         self.inner.column_location(column)
     }
+    fn step_scales(&self, u: &[f64], scales: &mut Vec<f64>) {
+        self.inner.step_scales(u, scales);
+    }
     fn non_finite_residual(&self, u: &[f64], r: &[f64]) -> NonFiniteResidual {
         self.inner.non_finite_residual(u, r)
     }

@@ -138,6 +138,21 @@ impl<M: Model> NonlinearSystem for Discretised<'_, M> {
         }
     }
 
+    fn step_scales(&self, u: &[f64], scales: &mut Vec<f64>) {
+        let m = self.problem.model.states();
+        let nodal = self.problem.mesh.nodes().len() * m;
+        let mut largest = vec![0.0_f64; m];
+        for node in u[..nodal].chunks_exact(m) {
+            largest
+                .iter_mut()
+                .zip(node)
+                .for_each(|(l, x)| *l = l.max(x.abs()));
+        }
+        scales.clear();
+        scales.extend(largest.iter().cycle().take(nodal));
+        scales.extend(u[nodal..].iter().map(|x| x.abs()));
+    }
+
     fn column_location(&self, column: usize) -> ColumnLocation {
         let m = self.problem.model.states();
         let nodes = self.problem.mesh.nodes();

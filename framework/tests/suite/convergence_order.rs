@@ -15,9 +15,14 @@ fn error<M: Model + Clone>(
 ) -> f64 {
     let problem = BvpProblem::new(model.clone(), scheme, mesh).unwrap();
     let guess = |x: f64| exact(x).iter().map(|v| v * 0.9 + 0.05).collect::<Vec<_>>();
-    let solution = problem
-        .solve(&Guess::Function(&guess), &NewtonOptions::default())
-        .unwrap();
+    // Newton's own error must lie far below the discretisation error it
+    // measures (≈ 5e-11 for collocation on 80 intervals); the default step
+    // tolerance, 1e-9 of each state's size, does not.
+    let newton = NewtonOptions {
+        relative_tolerance: 1e-13,
+        ..NewtonOptions::default()
+    };
+    let solution = problem.solve(&Guess::Function(&guess), &newton).unwrap();
     let m = solution.states;
     let mut worst = 0.0_f64;
     for (i, &x) in solution.mesh.nodes().iter().enumerate() {

@@ -7,7 +7,7 @@ use tabor_framework::prelude::Scheme;
 use super::derived::derived;
 use super::{AppError, StructureChoice};
 use crate::error::ParameterError;
-use crate::micro::{MicroProblem, WarmStart, DEFAULT_SPACING, DEFAULT_TOLERANCE};
+use crate::micro::{MicroProblem, DEFAULT_SPACING, DEFAULT_TOLERANCE};
 use crate::structure::{Membrane, Structure};
 use crate::tabor::{Dimensionless, SiInput};
 use crate::traction::{AnyLaw, LawSpec};
@@ -163,25 +163,5 @@ impl Input {
         )?;
         problem.tolerance = self.tolerance;
         Ok(problem)
-    }
-
-    /// The sweep state whose first point is this input's pull-off on
-    /// `structure`, on the mesh and tolerance of [`Input::problem_on`]: its
-    /// cold point reaches a start that stalls from weaker adhesion.
-    ///
-    /// # Errors
-    /// [`AppError`] for a law that cannot be built.
-    pub fn warm_start_on<S: Structure>(
-        &self,
-        structure: S,
-    ) -> Result<WarmStart<AnyLaw, S>, AppError> {
-        let mut warm = WarmStart::new(
-            self.law.build()?,
-            structure,
-            DEFAULT_SPACING,
-            Scheme::Collocation,
-        );
-        warm.tolerance = self.tolerance;
-        Ok(warm)
     }
 }

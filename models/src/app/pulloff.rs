@@ -103,8 +103,8 @@ fn pull_off_on<S: Structure>(
 ) -> Result<(PullOffReport, PullOff), AppError> {
     let started = std::time::Instant::now();
     let d = input.dimensionless;
-    let problem = input.problem_on(structure.clone())?;
-    let result = input.warm_start_on(structure)?.next(&d)?.pull_off.clone();
+    let problem = input.problem_on(structure)?;
+    let result = problem.pull_off(&mut ())?;
     let validity = input.si.map(|si| Validity::of(&problem, &result, &si));
     let (force, displacement) = match input.si {
         Some(si) => (

@@ -5,7 +5,6 @@
 
 mod bulge;
 mod checks;
-mod detour;
 mod mesh;
 mod model;
 mod parameters;

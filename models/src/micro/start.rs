@@ -29,11 +29,9 @@ const THETA: f64 = 1e-3;
 const MIN_STEP: f64 = 0.3;
 /// Pseudo-arclength steps allowed to bring `s` to zero. The starts that
 /// reach it take 30–261 steps (membranes up to λ_E = 1000 and 𝓡_f = 500,
-/// docs/notes.md); one that has not after this many is creeping (a plate
-/// at λ_E = 100, D̄ = 1: s from 4.83 to 4.48 in 3000 steps) and is ended
-/// with [`ModelError::StartStalled`], which a sweep's cold point answers by
-/// a detour from weaker adhesion (`super::detour`).
-const MAX_HOMOTOPY_STEPS: usize = 400;
+/// docs/notes.md); one that has not after this many is creeping and is
+/// ended with [`ModelError::StartStalled`] instead of running for minutes.
+const MAX_HOMOTOPY_STEPS: usize = 1000;
 
 /// Solve `problem` (with its current parameters) from a flat membrane by the
 /// tension homotopy; the result has `homotopy = 0`.

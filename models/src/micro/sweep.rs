@@ -86,9 +86,6 @@ pub struct WarmStart<L: TractionLaw, S: Structure> {
     pub tolerance: f64,
     last: Option<SweepPoint>,
     pieces: Pieces,
-    /// Whether a cold point whose start stalls is reached from weaker
-    /// adhesion ([`super::detour`]); off for the detour's own points.
-    detours: bool,
 }
 
 impl<L: TractionLaw, S: Structure> WarmStart<L, S> {
@@ -102,33 +99,6 @@ impl<L: TractionLaw, S: Structure> WarmStart<L, S> {
             tolerance: super::DEFAULT_TOLERANCE,
             last: None,
             pieces: Pieces::default(),
-            detours: true,
-        }
-    }
-
-    /// A new sweep with the same law, structure, mesh and tolerance whose
-    /// cold points do not detour.
-    pub(super) fn without_detours(&self) -> Self {
-        Self {
-            last: None,
-            pieces: Pieces::default(),
-            detours: false,
-            ..self.clone()
-        }
-    }
-
-    /// A new retraction at `input`; where its start stalls, the pull-off
-    /// reached from weaker adhesion.
-    fn cold(
-        &self,
-        problem: &MicroProblem<L, S>,
-        input: &Dimensionless,
-    ) -> Result<PullOff, ModelError> {
-        match problem.pull_off(&mut ()) {
-            Err(stalled @ ModelError::StartStalled { .. }) if self.detours => {
-                super::detour::from_weaker_adhesion(self, input, stalled)
-            }
-            result => result,
         }
     }
 
@@ -184,7 +154,7 @@ impl<L: TractionLaw, S: Structure> WarmStart<L, S> {
             Some(p) => confirm_cold(&problem, p),
             None => {
                 pieces = Pieces::default();
-                (self.cold(&problem, input)?, false)
+                (problem.pull_off(&mut ())?, false)
             }
         };
         self.pieces = pieces;

@@ -14,7 +14,8 @@ use tabor_models::traction::{LawSpec, Lj39, TractionLaw};
 
 /// F_c of the built-in graphene example as `tabor pulloff --et 340 --gamma
 /// 0.2125 --rs 4e-7 --rf 2e-6 --z0 1e-9 --json` printed it before the
-/// application layer (commit 58a9a18).
+/// application layer (commit 58a9a18); Newton's tolerances move it at the
+/// level of rounding, far inside its error estimate (1.8e-8).
 const GRAPHENE_F_C: f64 = 1.0469873935410543;
 
 fn dimensionless(lambda_e: f64, lambda_p: f64) -> Dimensionless {
@@ -31,7 +32,17 @@ fn dimensionless(lambda_e: f64, lambda_p: f64) -> Dimensionless {
 fn pull_off_of_the_example_is_the_command_lines() {
     let input = Input::from_si(app::graphene_example()).unwrap();
     let (report, _) = app::pull_off(&input).unwrap();
-    assert_relative_eq!(report.f_c, GRAPHENE_F_C, max_relative = 1e-12);
+    // The layer adds nothing to the model's own pull-off …
+    let direct = input.problem().unwrap().pull_off(&mut ()).unwrap();
+    assert_eq!(report.f_c, direct.f_c);
+    assert_eq!(report.f_c_error, direct.f_c_error);
+    // … which is the value the command line gave, to far within its estimate.
+    assert!(
+        (report.f_c - GRAPHENE_F_C).abs() <= 1e-3 * report.f_c_error,
+        "{} ± {:.1e} against {GRAPHENE_F_C}",
+        report.f_c,
+        report.f_c_error
+    );
     assert_eq!(report.law, LawSpec::Lj39);
     assert!(report.pull_off_force_n.is_some() && report.warnings.is_empty());
 }

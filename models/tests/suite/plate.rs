@@ -6,10 +6,7 @@
 
 use tabor_framework::prelude::*;
 use tabor_framework::testing::check_jacobian;
-use tabor_models::error::ModelError;
-use tabor_models::micro::{
-    sweep_with, Geometry, MicroProblem, PullOff, WarmStart, DEFAULT_SPACING,
-};
+use tabor_models::micro::{sweep_with, Geometry, MicroProblem, PullOff, DEFAULT_SPACING};
 use tabor_models::structure::{Plate, BENDING};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::Lj39;
@@ -303,48 +300,29 @@ fn bending_out_of_range_is_a_parameter_error() {
 }
 
 #[test]
-fn a_start_that_cannot_unfold_the_film_is_reached_from_weaker_adhesion() {
-    // λ_E = 75, D̄ = 1 on 𝓡_f = 100: the tension homotopy's continuation
-    // creeps along a smooth path (s falls by ~6e-4 a step, its correctors
-    // diverging from the predictor) and ends with the reason and the
-    // numbers, while the same plate starts at λ_E = 7.5.
-    let lambda_e = 74.989_420_933_245_58;
-    match plate(lambda_e, 1.0, DEFAULT_SPACING).pull_off(&mut ()) {
-        Err(ModelError::StartStalled {
-            from,
-            reached,
-            steps,
-        }) => {
-            assert!(0.0 < reached && reached < from, "s {from} → {reached}");
-            assert_eq!(steps, 400);
-        }
-        other => panic!("expected StartStalled, got {other:?}"),
-    }
-    // A sweep's cold point (and so the app's pull-off) detours: from a
-    // decade below, up in λ_E by warm fold solves.
-    let mut warm = WarmStart::new(
-        Lj39,
-        Plate { bending: 1.0 },
-        DEFAULT_SPACING,
-        Scheme::Collocation,
-    );
-    let detour = warm.next(&input(lambda_e, 100.0)).unwrap().pull_off.clone();
-    assert!(detour.f_c_error <= 1e-6 * detour.f_c, "{detour:?}");
+fn a_stiff_strongly_adhering_plate_starts_and_agrees_with_the_sweep() {
+    // λ_E = 100, D̄ = 1 on 𝓡_f = 100: the tension homotopy's continuation
+    // used to creep (s from 4.83 to 4.49 in 1000 steps) while Newton's
+    // steps were scaled node by node; scaled by each state's size it
+    // starts. Its value must be the one a sweep reaches from weaker
+    // adhesion (λ_E = 31.6, where the start never had trouble) by warm
+    // fold solves: another route to the same fold.
+    let cold = pull_off(100.0, 1.0);
+    assert!(cold.f_c_error <= 1e-6 * cold.f_c, "{cold:?}");
     assert!(
-        0.9 < detour.f_c && detour.f_c < 1.0,
+        0.9 < cold.f_c && cold.f_c < 1.0,
         "JKR-type side: {}",
-        detour.f_c
+        cold.f_c
     );
-    // Another way up (from λ_E = 31.6 in three steps) ends on the same fold.
-    let inputs: Vec<Dimensionless> = (0..=3)
+    let inputs: Vec<Dimensionless> = (0..=4)
         .map(|i| {
             input(
-                31.622_776_601_683_79 * (lambda_e / 31.622_776_601_683_79).powf(f64::from(i) / 3.0),
+                31.622_776_601_683_79 * 10f64.powf(f64::from(i) / 8.0),
                 100.0,
             )
         })
         .collect();
-    let other = sweep_with(
+    let swept = sweep_with(
         &Lj39,
         &Plate { bending: 1.0 },
         &inputs,
@@ -354,14 +332,15 @@ fn a_start_that_cannot_unfold_the_film_is_reached_from_weaker_adhesion() {
     )
     .unwrap()
     .pop()
-    .unwrap()
-    .pull_off;
+    .unwrap();
+    assert!(swept.warm, "the last point came from the warm fold solve");
+    let warm = swept.pull_off;
     assert!(
-        (other.f_c - detour.f_c).abs() <= other.f_c_error + detour.f_c_error,
+        (warm.f_c - cold.f_c).abs() <= warm.f_c_error + cold.f_c_error,
         "{} ± {:.1e} against {} ± {:.1e}",
-        detour.f_c,
-        detour.f_c_error,
-        other.f_c,
-        other.f_c_error
+        cold.f_c,
+        cold.f_c_error,
+        warm.f_c,
+        warm.f_c_error
     );
 }

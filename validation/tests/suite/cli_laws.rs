@@ -148,7 +148,13 @@ fn bradley_gives_two_and_the_pressurized_value() {
     };
     let problem = MicroProblem::rescaled(Lj39, &d, DEFAULT_SPACING, Scheme::Collocation).unwrap();
     let (f_c, _) = pressurized_pull_off(&Lj39, &problem.bulge.unwrap().shape);
-    assert_eq!(v["pressurized"]["F_c"].as_f64().unwrap(), f_c);
+    // The command evaluates the law as the app's `AnyLaw`, this test as
+    // `Lj39`: the same formula, apart by rounding.
+    assert_relative_eq!(
+        v["pressurized"]["F_c"].as_f64().unwrap(),
+        f_c,
+        max_relative = 1e-14
+    );
     let text = std::fs::read_to_string(&out).unwrap();
     assert_eq!(text.lines().next(), Some("H,F_rigid,F_pressurized"));
     assert_eq!(text.lines().count(), 522);

@@ -3,7 +3,7 @@
 //! from the pressed-in start).
 
 use crate::common::{scratch, tabor};
-use approx::{assert_abs_diff_eq, assert_relative_eq};
+use approx::assert_abs_diff_eq;
 use tabor_models::app::{Cancel, Curve, Ended, Input};
 use tabor_models::tabor::Dimensionless;
 
@@ -40,8 +40,7 @@ fn lagrange(points: &[(f64, f64)], x: f64) -> f64 {
 
 /// The curve to `h_max` ends there, on a stable point whose force is the
 /// original branch's (traced without the bound) interpolated to `h_max`:
-/// linearly between the two neighbours to within the interpolation's own
-/// error (F is convex here: 2.4e-3 at H = 20), by the cubic through four to 1e-4.
+/// the interpolants through 2, 4 and 5 neighbours close in on it.
 fn check_landing(h_max: f64, whole: &Curve) {
     let landed = curve(Some(h_max));
     assert_eq!(landed.ended, Ended::ReachedHMax);
@@ -60,10 +59,21 @@ fn check_landing(h_max: f64, whole: &Curve) {
         n - 1,
         "the landing replaces the step past the bound"
     );
+    // The landed force is a solve at h_max; the branch's cubic through the
+    // four nearest points matches it within the cubic's own error, estimated
+    // by the next term (the quartic through one point more), and is no
+    // coincidence: the linear interpolant is further off (F is convex).
+    let first = beyond.max(2) - 2;
+    let cubic = lagrange(&near[first..first + 4], h_max);
+    let quartic = lagrange(&near[first..first + 5], h_max);
     let linear = lagrange(&near[beyond - 1..=beyond], h_max);
-    assert_relative_eq!(last.f, linear, max_relative = 5e-3);
-    let cubic = lagrange(&near[beyond.max(2) - 2..beyond + 2], h_max);
-    assert_relative_eq!(last.f, cubic, max_relative = 1e-4);
+    assert!(
+        (last.f - cubic).abs() <= 2.0 * (quartic - cubic).abs(),
+        "landed {} against the cubic {cubic} (quartic {quartic})",
+        last.f
+    );
+    assert!((last.f - quartic).abs() < (last.f - cubic).abs());
+    assert!((last.f - linear).abs() > (last.f - cubic).abs());
 }
 
 #[test]
