@@ -82,10 +82,69 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
     /// force on the attached stable segment, either a located force maximum
     /// inside it or the force at the jump-out fold that ends it.
     ///
+    ///
+    /// Where a solve fails on this mesh (a clamp layer the start's large
+    /// added tension makes thinner than the mesh resolves: a plate at
+    /// λ_E = 1000, D̄ = 1), the pull-off is computed on the mesh of half the
+    /// spacing, up to [`MAX_REFINEMENTS`] times. A region the base mesh
+    /// cannot solve may also be one where its estimate is not yet
+    /// asymptotic, so such a result is returned only once the next finer
+    /// mesh's agrees with it within the two estimates (the finer one is
+    /// returned).
+    ///
     /// # Errors
-    /// [`ModelError::NoPullOff`] if the branch shows neither; otherwise as
-    /// [`MicroProblem::retraction`].
+    /// [`ModelError::NoPullOff`] if the branch shows neither;
+    /// [`ModelError::Unverified`] if a result after a failed mesh disagrees
+    /// with the next finer one; otherwise as [`MicroProblem::retraction`].
     pub fn pull_off<O: Observer>(&self, observer: &mut O) -> Result<PullOff, ModelError> {
+        let mut level = self.clone();
+        let mut refinements = 0;
+        loop {
+            match level.pull_off_on_this_mesh(observer) {
+                Err(ModelError::Solve(_)) if refinements < MAX_REFINEMENTS => {
+                    level = level.with_geometry(level.geometry(), level.spacing / 2.0)?;
+                    refinements += 1;
+                }
+                Ok(pull) if refinements > 0 => return level.confirmed(pull, observer),
+                result => return result,
+            }
+        }
+    }
+
+    /// `pull` (on this mesh) checked against the pull-off on the mesh of
+    /// half the spacing: the finer one if they agree within their summed
+    /// estimates.
+    ///
+    /// # Errors
+    /// [`ModelError::Unverified`] with both values where they do not.
+    fn confirmed<O: Observer>(
+        &self,
+        pull: PullOff,
+        observer: &mut O,
+    ) -> Result<PullOff, ModelError> {
+        let finer = self
+            .with_geometry(self.geometry(), self.spacing / 2.0)?
+            .pull_off_on_this_mesh(observer)?;
+        if (finer.f_c - pull.f_c).abs() <= pull.f_c_error + finer.f_c_error {
+            return Ok(finer);
+        }
+        Err(ModelError::Unverified {
+            check: "the estimate against the next finer mesh".into(),
+            detail: format!(
+                "after the base mesh failed, F_c = {} ± {:.1e} (spacing {}) and {} ± {:.1e} (spacing {}) differ by {:.1e}: the error estimate is not yet asymptotic",
+                pull.f_c,
+                pull.f_c_error,
+                self.spacing,
+                finer.f_c,
+                finer.f_c_error,
+                self.spacing / 2.0,
+                (finer.f_c - pull.f_c).abs()
+            ),
+        })
+    }
+
+    /// [`MicroProblem::pull_off`] on this problem's mesh only.
+    fn pull_off_on_this_mesh<O: Observer>(&self, observer: &mut O) -> Result<PullOff, ModelError> {
         let retraction = self.retraction(None, true, observer)?;
         let branch = &retraction.branch;
         let force = retraction.force;

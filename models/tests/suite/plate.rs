@@ -6,6 +6,7 @@
 
 use tabor_framework::prelude::*;
 use tabor_framework::testing::check_jacobian;
+use tabor_models::error::ModelError;
 use tabor_models::micro::{sweep_with, Geometry, MicroProblem, PullOff, DEFAULT_SPACING};
 use tabor_models::structure::{Plate, BENDING};
 use tabor_models::tabor::Dimensionless;
@@ -343,4 +344,40 @@ fn a_stiff_strongly_adhering_plate_starts_and_agrees_with_the_sweep() {
         warm.f_c,
         warm.f_c_error
     );
+}
+
+#[test]
+fn a_mesh_that_cannot_start_the_plate_is_refined_and_the_result_confirmed() {
+    // λ_E = 1000, D̄ = 1: the start's first solve fails on the default mesh
+    // (its added tension thins the clamp layer below the mesh's spacing);
+    // the pull-off comes from the mesh of half the spacing, confirmed by the
+    // quarter, whose result it returns: that of a problem built there.
+    let refined = pull_off(1000.0, 1.0);
+    let quarter = plate(1000.0, 1.0, DEFAULT_SPACING / 4.0)
+        .pull_off(&mut ())
+        .unwrap();
+    assert_eq!(refined.f_c, quarter.f_c);
+    assert!(refined.f_c_error <= 1e-6 * refined.f_c, "{refined:?}");
+    assert!(
+        0.99 < refined.f_c && refined.f_c < 1.01,
+        "JKR-type: {}",
+        refined.f_c
+    );
+    // Where the half and quarter meshes disagree beyond their estimates
+    // (λ_E = 31.6, D̄ = 800, 𝓡_f = 169: 1.1e-6 apart against 2.7e-7), no
+    // value is returned.
+    let hard = MicroProblem::rescaled_with(
+        Lj39,
+        Plate { bending: 800.0 },
+        &input(31.6, 169.0),
+        DEFAULT_SPACING,
+        Scheme::Collocation,
+    )
+    .unwrap();
+    match hard.pull_off(&mut ()) {
+        Err(ModelError::Unverified { check, .. }) => {
+            assert!(check.contains("finer mesh"), "{check}")
+        }
+        other => panic!("expected Unverified, got {other:?}"),
+    }
 }
