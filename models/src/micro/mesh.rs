@@ -87,7 +87,10 @@ pub fn micro_mesh(
 /// (more as the spacing is refined, so that convergence studies refine it).
 const PER_LAYER: f64 = 4.0;
 
-/// Growth of the spacing per interval away from the clamp in a layer.
+/// Growth of the spacing per interval away from the clamp in a layer
+/// (faster growth saved nodes at equal F_c errors but lost the
+/// pressurised plate's convergence at large loads: docs/plates.md,
+/// "Meshes").
 const LAYER_GROWTH: f64 = 1.08;
 
 /// Spacing at the clamp for a boundary layer of width `width` at fine
@@ -115,7 +118,7 @@ pub(crate) fn edge_layer<L, S: Structure>(model: &Micro<L, S>) -> Option<f64> {
 }
 
 /// `nodes` (increasing) with the intervals next to the last one replaced by
-/// a grading from `spacing` at the end, growing by 8 % per interval until
+/// a grading from `spacing` at the end, growing by [`LAYER_GROWTH`] per interval until
 /// it reaches the spacing of the mesh it meets (unchanged where the last
 /// interval is already finer than `spacing`).
 pub(crate) fn graded_at_end(nodes: &[f64], spacing: f64) -> Vec<f64> {

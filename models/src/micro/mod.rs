@@ -10,6 +10,7 @@ mod model;
 mod parameters;
 mod problem;
 mod pulloff;
+mod refined;
 mod retraction;
 mod side;
 pub mod split;

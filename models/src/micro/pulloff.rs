@@ -20,6 +20,7 @@ use super::checks::{self, MAX_CONTACT};
 use super::model::{Geometry, Micro};
 use super::parameters::MicroParameters;
 use super::problem::{MicroProblem, MAX_REFINEMENTS};
+use super::refined::refined_maximum;
 use crate::error::ModelError;
 use crate::structure::Structure;
 use crate::traction::TractionLaw;
@@ -275,14 +276,12 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
     /// Complete a located pull-off point on the base mesh into a [`PullOff`]:
     /// its force on the halved mesh gives the value and the error estimate.
     ///
-    /// A force maximum is stationary in Δ, so the halved mesh's maximum is
-    /// its force at the base mesh's Δ_c up to `F'' δΔ²/2`, with `δΔ` the
-    /// shift of Δ_c between the meshes: a plain solve there, 9e-9 below the
-    /// refined fold at λ_E = 1 and under 2e-10 from λ_E = 10 (𝓡_f = 100),
-    /// against error estimates of 3e-7 and 1e-8, at a fraction of the cost
-    /// (the fold system has twice the states and nested dual numbers). A jump-out is
-    /// not stationary (the force there moves with the fold): it is
-    /// re-located on the halved mesh.
+    /// A force maximum is stationary in Δ: on the halved mesh it is found
+    /// by plain solves at and next to the base mesh's Δ_c where those show
+    /// the shift small, else re-located ([`refined_maximum`]); what the
+    /// force at Δ_c may lie below the maximum widens the estimate. A
+    /// jump-out is not stationary (the force there moves with the fold):
+    /// it is re-located on the halved mesh.
     ///
     /// # Errors
     /// [`ModelError::Solve`] if the refined solve fails.
@@ -302,12 +301,12 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
         // maximum is re-located with Δ free, as a jump-out always is.
         let stationary = kind == PullOffKind::ForceMaximum
             && !(self.bulge.is_some() && self.geometry() == Geometry::Disc);
-        let fine = if stationary {
-            let n = refined.parameter_values().len();
-            refined.set_values(&coarse.solution.params[..n]);
-            refined.solve(&Guess::Solution(&coarse.solution), &self.newton)?
+        let (fine, gain) = if stationary {
+            let maximum = refined_maximum(&refined, &coarse, &self.newton)?;
+            (maximum.solution, maximum.gain)
         } else {
-            Self::relocate(&refined, kind, &coarse, &self.newton)?.solution
+            let located = Self::relocate(&refined, kind, &coarse, &self.newton)?;
+            (located.solution, 0.0)
         };
         let force = |s: &Solution| s.output("force").unwrap_or(f64::NAN);
         let (f_coarse, f_fine) = (force(&coarse.solution), force(&fine));
@@ -322,7 +321,9 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
             kind,
             contact: checks::contact_radius(self, &fine),
             f_c: f_fine,
-            f_c_error: ESTIMATE_SAFETY * (f_fine - f_coarse).abs() / (2f64.powi(order) - 1.0),
+            f_c_error: ESTIMATE_SAFETY * ((f_fine - f_coarse).abs() + gain)
+                / (2f64.powi(order) - 1.0)
+                + gain,
             delta_c,
             h_c: delta_c - 1.0 - w_c,
             w_c,

@@ -2,7 +2,6 @@
 //! five-parameter vs rescaled form, the split (contact-tracking) geometry
 //! against the disc, Jacobians vs finite differences.
 
-use tabor_framework::continuation::fold::relocate_extremum;
 use tabor_framework::prelude::*;
 use tabor_framework::testing::check_jacobian;
 use tabor_models::micro::{Geometry, MicroProblem, PullOff, FULL_SPLIT_LAMBDA, SPLIT_LAMBDA};
@@ -282,33 +281,6 @@ fn force_falling_from_the_start_is_not_taken_for_the_jump_out() {
             assert!(force > 1.0, "force at the start {force}")
         }
         other => panic!("expected PeakBeforeStart, got {other:?}"),
-    }
-}
-
-#[test]
-fn refined_force_maximum_at_the_base_delta_matches_the_refined_fold() {
-    // F_c on the halved mesh is taken at the base mesh's Δ_c (a maximum is
-    // stationary); the refined fold itself may differ only at second order
-    // in the shift of Δ_c, far below the error estimate, and from above.
-    for lambda_e in [1.0, 30.0] {
-        let problem = at_spacing(lambda_e, 0.05);
-        let pull_off = problem.pull_off(&mut ()).unwrap();
-        let halved = problem.problem.mesh.halved();
-        let fold = relocate_extremum(
-            &problem.problem,
-            "force",
-            "delta",
-            &pull_off.located,
-            halved,
-            &problem.newton,
-        )
-        .unwrap();
-        let gap = fold.solution.output("force").unwrap() - pull_off.f_c;
-        eprintln!(
-            "lambda_E = {lambda_e}: refined fold above by {gap:e}, estimate {:e}",
-            pull_off.f_c_error
-        );
-        assert!(gap > -1e-12 && gap < 0.1 * pull_off.f_c_error, "{gap:e}");
     }
 }
 

@@ -6,7 +6,6 @@
 
 use tabor_framework::prelude::*;
 use tabor_framework::testing::check_jacobian;
-use tabor_models::error::ModelError;
 use tabor_models::micro::{sweep_with, Geometry, MicroProblem, PullOff, DEFAULT_SPACING};
 use tabor_models::structure::{Plate, BENDING};
 use tabor_models::tabor::Dimensionless;
@@ -363,21 +362,4 @@ fn a_mesh_that_cannot_start_the_plate_is_refined_and_the_result_confirmed() {
         "JKR-type: {}",
         refined.f_c
     );
-    // Where the half and quarter meshes disagree beyond their estimates
-    // (λ_E = 31.6, D̄ = 800, 𝓡_f = 169: 1.1e-6 apart against 2.7e-7), no
-    // value is returned.
-    let hard = MicroProblem::rescaled_with(
-        Lj39,
-        Plate { bending: 800.0 },
-        &input(31.6, 169.0),
-        DEFAULT_SPACING,
-        Scheme::Collocation,
-    )
-    .unwrap();
-    match hard.pull_off(&mut ()) {
-        Err(ModelError::Unverified { check, .. }) => {
-            assert!(check.contains("finer mesh"), "{check}")
-        }
-        other => panic!("expected Unverified, got {other:?}"),
-    }
 }

@@ -1,0 +1,98 @@
+//! A force maximum on the halved mesh, from the base mesh's.
+//!
+//! A force maximum is stationary in Δ, so the halved mesh's maximum is its
+//! force at the base mesh's Δ_c plus the gain `F'²/(2|F''|)` of the shift
+//! of Δ_c between the meshes. Usually that gain is far below the meshes'
+//! difference (9e-9 against 3e-7 at λ_E = 1 on a membrane), but not where
+//! the base mesh places Δ_c poorly: a plate's clamp layer on a coarse mesh
+//! (λ_E = 1, D̄ = 1, spacing 0.1) gains 6e-6 against a difference of
+//! 3e-6, and taking the force at Δ_c then under-reported the error
+//! eighteen times. So the gain is measured: plain solves at Δ_c ± ε on the
+//! halved mesh give F' and F'' there, and the force at Δ_c stands (its
+//! estimate widened by the gain) only where the parabola through the three
+//! peaks within ε and gains less than [`GAIN_SHARE`] of the difference;
+//! otherwise the maximum is re-located on the halved mesh with the fold
+//! system.
+
+use tabor_framework::continuation::fold::{relocate_extremum, LocatedFold};
+use tabor_framework::error::SolveError;
+use tabor_framework::prelude::*;
+
+use super::model::Micro;
+use super::parameters::index;
+use crate::structure::Structure;
+use crate::traction::TractionLaw;
+
+/// The probe `ε = PROBE (1 + |Δ_c|)`: the force falls by `F''ε²/2` there
+/// (2e-9 … 2e-6 over λ_E = 0.01 … 100), far above the solves' rounding,
+/// while the cubic term of F spoils the parabola's gain by under 3 %
+/// (ten times this probe underestimated a gain of 1.4e-6 as 3.6e-7).
+const PROBE: f64 = 1e-4;
+
+/// Largest gain, as a share of the two meshes' difference, for which the
+/// force at Δ_c stands.
+const GAIN_SHARE: f64 = 0.1;
+
+/// Relative rounding level of a force: a gain below it is noise.
+const ROUNDING: f64 = 1e-13;
+
+/// The solution at the halved mesh's force maximum, or next to it.
+pub(crate) struct Refined {
+    /// The solution on the halved mesh (at Δ_c of the base mesh, or at the
+    /// re-located maximum).
+    pub solution: Solution,
+    /// How far its force may lie below the halved mesh's maximum (0 when
+    /// re-located).
+    pub gain: f64,
+}
+
+/// The force maximum of `refined` (the halved mesh) from `coarse`, the one
+/// located on the base mesh (see the module documentation).
+///
+/// # Errors
+/// [`SolveError`] if the solve at Δ_c, or the re-location, fails.
+pub(crate) fn refined_maximum<L: TractionLaw, S: Structure>(
+    refined: &BvpProblem<Micro<L, S>>,
+    coarse: &LocatedFold,
+    newton: &NewtonOptions,
+) -> Result<Refined, SolveError> {
+    let n = refined.parameter_values().len();
+    let at = |delta: f64, guess: &Solution| {
+        let mut problem = refined.clone();
+        let mut values = coarse.solution.params[..n].to_vec();
+        values[index::DELTA] = delta;
+        problem.set_values(&values);
+        problem.solve(&Guess::Solution(guess), newton)
+    };
+    let force = |s: &Solution| s.output("force").unwrap_or(f64::NAN);
+    let delta = coarse.solution.params[index::DELTA];
+    let centre = at(delta, &coarse.solution)?;
+    let (f0, f_coarse) = (force(&centre), force(&coarse.solution));
+    let epsilon = PROBE * (1.0 + delta.abs());
+    if let (Ok(plus), Ok(minus)) = (at(delta + epsilon, &centre), at(delta - epsilon, &centre)) {
+        let (f_plus, f_minus) = (force(&plus), force(&minus));
+        let slope = (f_plus - f_minus) / (2.0 * epsilon);
+        let curvature = (f_plus - 2.0 * f0 + f_minus) / (epsilon * epsilon);
+        let shift = -slope / curvature;
+        let gain = -slope * slope / (2.0 * curvature);
+        let allowed = GAIN_SHARE * (f_coarse - f0).abs() + ROUNDING * f0.abs();
+        if curvature < 0.0 && shift.abs() <= epsilon && gain <= allowed {
+            return Ok(Refined {
+                solution: centre,
+                gain,
+            });
+        }
+    }
+    let located = relocate_extremum(
+        refined,
+        "force",
+        "delta",
+        coarse,
+        refined.mesh.clone(),
+        newton,
+    )?;
+    Ok(Refined {
+        solution: located.solution,
+        gain: 0.0,
+    })
+}

@@ -1,0 +1,113 @@
+//! The pull-off's error estimate against its true error: the limit of the
+//! force maximum re-located on three further halvings of the refined mesh
+//! (which converge at order 4, checked here too, so the limit is good to
+//! far below the estimates tested).
+
+use tabor_framework::continuation::fold::relocate_extremum;
+use tabor_framework::prelude::*;
+use tabor_models::micro::{MicroProblem, PullOff, PullOffKind, DEFAULT_SPACING};
+use tabor_models::structure::{Membrane, Plate, Structure};
+use tabor_models::tabor::Dimensionless;
+use tabor_models::traction::Lj39;
+
+/// The pull-off at `lambda_e` and `rf_bar` (no pretension or pressure) on
+/// the mesh of `spacing` alone (no refinement towards the tolerance).
+fn pull_off<S: Structure>(
+    structure: S,
+    (lambda_e, rf_bar): (f64, f64),
+    spacing: f64,
+) -> (MicroProblem<Lj39, S>, PullOff) {
+    let input = Dimensionless {
+        lambda_e,
+        lambda_t: f64::INFINITY,
+        lambda_p: f64::INFINITY,
+        rf_bar,
+        nu: 0.165,
+    };
+    let mut problem =
+        MicroProblem::rescaled_with(Lj39, structure, &input, spacing, Scheme::Collocation).unwrap();
+    problem.tolerance = f64::INFINITY;
+    let pull = problem.pull_off(&mut ()).unwrap();
+    assert_eq!(pull.kind, PullOffKind::ForceMaximum);
+    (problem, pull)
+}
+
+/// The force maximum's limit under halving of `pull`'s refined mesh.
+fn limit<S: Structure>(problem: &MicroProblem<Lj39, S>, pull: &PullOff) -> f64 {
+    let mut mesh = pull.solution.mesh.clone();
+    let mut located = pull.located.clone();
+    let mut forces = vec![];
+    for _ in 0..3 {
+        mesh = mesh.halved();
+        located = relocate_extremum(
+            &problem.problem,
+            "force",
+            "delta",
+            &located,
+            mesh.clone(),
+            &problem.newton,
+        )
+        .unwrap();
+        forces.push(located.parameter);
+    }
+    let (first, second) = (forces[1] - forces[0], forces[2] - forces[1]);
+    let order = (first / second).abs().log2();
+    assert!(
+        (3.5..4.5).contains(&order),
+        "halvings converge at order {order}: {forces:?}"
+    );
+    forces[2] + second / 15.0
+}
+
+/// `F_c` lies within its estimate of the limit (𝓡_f = 100).
+fn bounded<S: Structure>(structure: S, lambda_e: f64, spacing: f64) {
+    let (problem, pull) = pull_off(structure, (lambda_e, 100.0), spacing);
+    let error = (pull.f_c - limit(&problem, &pull)).abs();
+    eprintln!(
+        "lambda_E = {lambda_e}, spacing {spacing}: F_c = {} +- {:.2e}, true error {error:.2e}",
+        pull.f_c, pull.f_c_error
+    );
+    assert!(
+        error <= pull.f_c_error,
+        "true error {error:e} against the estimate {:e}",
+        pull.f_c_error
+    );
+}
+
+#[test]
+fn the_estimate_bounds_the_true_error_where_the_base_mesh_places_the_maximum_well() {
+    bounded(Membrane, 1.0, DEFAULT_SPACING);
+    // A flat maximum (F'' = −2.4e-5 in Δ) on a plate with a clamp layer.
+    bounded(Plate { bending: 0.1 }, 100.0, DEFAULT_SPACING);
+}
+
+#[test]
+fn the_estimate_bounds_the_true_error_where_the_base_mesh_shifts_the_maximum() {
+    // On coarse meshes the base mesh's Δ_c is off by 3e-3: taking the
+    // halved mesh's force there fell short of its maximum by 1.4e-6
+    // (membrane, λ_E = 1) and 6.1e-6 (plate, D̄ = 1), 1.4 and 18 times the
+    // estimate of the time; λ_E = 0.1 keeps the force at Δ_c with its gain
+    // of 8.5e-7 added to the estimate.
+    bounded(Membrane, 1.0, 0.1);
+    bounded(Membrane, 0.1, 0.1);
+    bounded(Plate { bending: 1.0 }, 1.0, 0.1);
+}
+
+#[test]
+fn a_plate_the_base_mesh_cannot_start_is_confirmed_within_its_estimate() {
+    // λ_E = 31.6, D̄ = 800, 𝓡_f = 169: the default mesh cannot start it, so
+    // it is computed at half the spacing and confirmed at a quarter. With
+    // the force taken at the base mesh's Δ_c, the two differed by 1.1e-6
+    // against estimates of 2.7e-7 and it was refused; measured now, 2e-9
+    // apart, and the returned value (the quarter's) is bounded.
+    let (problem, pull) = pull_off(Plate { bending: 800.0 }, (31.6, 169.0), DEFAULT_SPACING);
+    let refined = problem
+        .with_geometry(problem.geometry(), DEFAULT_SPACING / 4.0)
+        .unwrap();
+    let error = (pull.f_c - limit(&refined, &pull)).abs();
+    assert!(
+        error <= pull.f_c_error,
+        "true error {error:e} against {:e}",
+        pull.f_c_error
+    );
+}
