@@ -8,10 +8,12 @@
 //! (λ_E = 1, D̄ = 1, spacing 0.1) gains 6e-6 against a difference of
 //! 3e-6, and taking the force at Δ_c then under-reported the error
 //! eighteen times. So the gain is measured: plain solves at Δ_c ± ε on the
-//! halved mesh give F' and F'' there, and the force at Δ_c stands (its
-//! estimate widened by the gain) only where the parabola through the three
-//! peaks within ε and gains less than [`GAIN_SHARE`] of the difference;
-//! otherwise the maximum is re-located on the halved mesh with the fold
+//! halved mesh give F' and F'' there. Where the parabola through the three
+//! peaks within ε, a negligible gain (under [`NEGLIGIBLE`] of the meshes'
+//! difference) widens the estimate of the force at Δ_c; a larger one is
+//! taken by a solve at the parabola's vertex, kept where it gains what the
+//! parabola predicts to [`MODEL_MISS`] (the miss widens the estimate).
+//! Otherwise the maximum is re-located on the halved mesh with the fold
 //! system.
 
 use tabor_framework::continuation::fold::{relocate_extremum, LocatedFold};
@@ -29,17 +31,21 @@ use crate::traction::TractionLaw;
 /// (ten times this probe underestimated a gain of 1.4e-6 as 3.6e-7).
 const PROBE: f64 = 1e-4;
 
-/// Largest gain, as a share of the two meshes' difference, for which the
-/// force at Δ_c stands.
-const GAIN_SHARE: f64 = 0.1;
+/// Gain, as a share of the two meshes' difference, below which the force
+/// at Δ_c stands (its estimate widened by the gain).
+const NEGLIGIBLE: f64 = 0.01;
+
+/// Largest miss of the vertex's gain against the parabola's, relative to
+/// that gain, for which the vertex stands.
+const MODEL_MISS: f64 = 0.1;
 
 /// Relative rounding level of a force: a gain below it is noise.
 const ROUNDING: f64 = 1e-13;
 
 /// The solution at the halved mesh's force maximum, or next to it.
 pub(crate) struct Refined {
-    /// The solution on the halved mesh (at Δ_c of the base mesh, or at the
-    /// re-located maximum).
+    /// The solution on the halved mesh (at Δ_c of the base mesh, at the
+    /// parabola's vertex, or at the re-located maximum).
     pub solution: Solution,
     /// How far its force may lie below the halved mesh's maximum (0 when
     /// re-located).
@@ -75,12 +81,22 @@ pub(crate) fn refined_maximum<L: TractionLaw, S: Structure>(
         let curvature = (f_plus - 2.0 * f0 + f_minus) / (epsilon * epsilon);
         let shift = -slope / curvature;
         let gain = -slope * slope / (2.0 * curvature);
-        let allowed = GAIN_SHARE * (f_coarse - f0).abs() + ROUNDING * f0.abs();
-        if curvature < 0.0 && shift.abs() <= epsilon && gain <= allowed {
-            return Ok(Refined {
-                solution: centre,
-                gain,
-            });
+        if curvature < 0.0 && shift.abs() <= epsilon {
+            if gain <= NEGLIGIBLE * (f_coarse - f0).abs() + ROUNDING * f0.abs() {
+                return Ok(Refined {
+                    solution: centre,
+                    gain,
+                });
+            }
+            if let Ok(vertex) = at(delta + shift, &centre) {
+                let miss = (force(&vertex) - f0 - gain).abs();
+                if force(&vertex) >= f0 && miss <= MODEL_MISS * gain {
+                    return Ok(Refined {
+                        solution: vertex,
+                        gain: miss + ROUNDING * f0.abs(),
+                    });
+                }
+            }
         }
     }
     let located = relocate_extremum(
