@@ -59,7 +59,7 @@ pub enum Ended {
     /// Stopped by an observer.
     Stopped,
     /// The film hangs free past the pull-off: the force fell below
-    /// [`DETACHED_FORCE`] of the branch's largest and the continuation
+    /// `DETACHED_FORCE` of the branch's largest and the continuation
     /// could go no further (with no load and no pretension the film's
     /// tension vanishes with it, and the equations divide by it).
     Detached,
@@ -186,7 +186,7 @@ pub fn check_h_max(h_max: f64) -> Result<f64, AppError> {
 ///
 /// A continuation that fails after its first point ends the curve there:
 /// [`Ended::Detached`] where the force has vanished (below
-/// [`DETACHED_FORCE`] of the largest), else [`Ended::Failed`], with the
+/// `DETACHED_FORCE` of the largest), else [`Ended::Failed`], with the
 /// points before the failure, which the caller reports as a failure.
 ///
 /// # Errors

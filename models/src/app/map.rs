@@ -127,7 +127,7 @@ impl MapSpec {
     /// Check the axes and every grid point (before any solve).
     ///
     /// # Errors
-    /// As [`MapSpec::grid`].
+    /// As `MapSpec::grid`.
     pub fn check(&self) -> Result<(), AppError> {
         self.grid().map(drop)
     }

@@ -17,7 +17,7 @@
 //! * [`bradley`] → [`BradleyReport`], the rigid and pressurized Bradley
 //!   values and their curves.
 //!
-//! * [`infer`] over an [`InferSpec`] → [`InferReport`], γ (or Et, T_pre)
+//! * [`infer()`] over an [`InferSpec`] → [`InferReport`], γ (or Et, T_pre)
 //!   from a measured pull-off force; [`infer_batch`] over many.
 //!
 //! * [`given`]: the parameters as a caller was given them (flags, TOML

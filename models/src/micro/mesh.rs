@@ -28,7 +28,7 @@ const BRADLEY_LAMBDA: f64 = 0.1;
 /// spacing `h`, apex curvature `curvature` of a pressure bulge
 /// (relative to the sphere's; 0 without pressure) and the width
 /// `edge_layer` of the structure's boundary layer at the clamp, if any
-/// (see [`graded_at_end`]).
+/// (see `graded_at_end`).
 ///
 /// A bulge of curvature κ narrows the zone where the sphere acts by
 /// `1/√(1 + κ)` (the gap grows like `(1 + κ) R²/2`), so the fine zone and

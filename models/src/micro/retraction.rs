@@ -31,7 +31,7 @@ const MIN_CONTACT: f64 = 0.05;
 /// A computed retraction branch.
 #[derive(Clone, Debug)]
 pub struct Retraction {
-    /// The branch in `delta`; outputs as in [`Micro`].
+    /// The branch in `delta`; outputs as in [`Micro`](super::Micro).
     pub branch: Branch,
     /// Position of the force `𝓕` among the outputs of the branch's points.
     pub force: usize,

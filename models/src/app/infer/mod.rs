@@ -11,7 +11,7 @@
 //! checked pull-offs and closed by Brent's method; its numerical error
 //! (`*_error`) is F_c's error bar through `dF/dv` plus the last bracket;
 //! the propagated uncertainty (`*_sigma`) is linearised with derivatives of
-//! checked pull-offs ([`sensitivity`]); the classical γ of the same force,
+//! checked pull-offs (`sensitivity`); the classical γ of the same force,
 //! `F/(2πR_s)` (DMT/Bradley) and `F/(πR_s)` (JKR-type), show the bias.
 
 mod batch;

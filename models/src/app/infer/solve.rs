@@ -92,7 +92,7 @@ impl Target<'_> {
     }
 }
 
-/// Solve `target` from `guess` (default: [`Target::first_guess`]).
+/// Solve `target` from `guess` (default: `Target::first_guess`).
 ///
 /// # Errors
 /// [`AppError::Parameter`] named `force` for a force the model does not
