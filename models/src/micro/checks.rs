@@ -82,6 +82,11 @@ fn smallest_gap<L: TractionLaw, S: Structure>(
         .fold(f64::INFINITY, f64::min)
 }
 
+/// The pull-off force output `F` of a micro solution (NaN if missing).
+pub(crate) fn force(solution: &Solution) -> f64 {
+    solution.output("force").unwrap_or(f64::NAN)
+}
+
 /// Relative violation of vertical equilibrium by `solution`: the load the
 /// clamp carries against the traction and pressure applied.
 pub(crate) fn equilibrium_residual<L: TractionLaw, S: Structure>(
@@ -91,8 +96,7 @@ pub(crate) fn equilibrium_residual<L: TractionLaw, S: Structure>(
     let model = &problem.problem.model().inner;
     let rf = model.rf;
     let p = MicroParameters::of(solution);
-    let force = solution.output("force").unwrap_or(f64::NAN);
-    let load = p.adhesion * force / 2.0 + p.pressure * rf * rf / 2.0;
+    let load = p.adhesion * force(solution) / 2.0 + p.pressure * rf * rf / 2.0;
     (model.clamp_load(solution) - load).abs() / load.abs().max(f64::MIN_POSITIVE)
 }
 

@@ -113,7 +113,12 @@ impl<L: TractionLaw> MicroProblem<L> {
 }
 
 impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
-    /// The rescaled problem of Appendix B for `structure`.
+    /// The rescaled problem of Appendix B for `structure`, on the mesh of
+    /// fine spacing `spacing`. The error estimate was checked against the
+    /// true error at [`DEFAULT_SPACING`](super::DEFAULT_SPACING) and below; on coarser meshes the
+    /// base and halved meshes may not yet converge at their order (spacing
+    /// 0.1: 1 of 40 sampled cases, an LJ 4-10 law at λ_E = 100, λ_T = 0.3,
+    /// 𝓡_f = 200, under-reported 3.6 times; docs/plates.md).
     ///
     /// # Errors
     /// [`ModelError::Parameter`] for inputs out of range.

@@ -308,8 +308,7 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
             let located = Self::relocate(&refined, kind, &coarse, &self.newton)?;
             (located.solution, 0.0)
         };
-        let force = |s: &Solution| s.output("force").unwrap_or(f64::NAN);
-        let (f_coarse, f_fine) = (force(&coarse.solution), force(&fine));
+        let (f_coarse, f_fine) = (checks::force(&coarse.solution), checks::force(&fine));
         let order = self.problem.scheme.order() as i32;
         // Δ_c and so H_c from the mesh W_c came from: under a bulge the base.
         let delta_c = if stationary || self.bulge.is_none() {

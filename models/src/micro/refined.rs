@@ -20,13 +20,14 @@ use tabor_framework::continuation::fold::{relocate_extremum, LocatedFold};
 use tabor_framework::error::SolveError;
 use tabor_framework::prelude::*;
 
+use super::checks::force;
 use super::model::Micro;
 use super::parameters::index;
 use crate::structure::Structure;
 use crate::traction::TractionLaw;
 
 /// The probe `ε = PROBE (1 + |Δ_c|)`: the force falls by `F''ε²/2` there
-/// (2e-9 … 2e-6 over λ_E = 0.01 … 100), far above the solves' rounding,
+/// (3e-8 … 2e-6 over λ_E = 0.01 … 100), far above the solves' rounding,
 /// while the cubic term of F spoils the parabola's gain by under 3 %
 /// (ten times this probe underestimated a gain of 1.4e-6 as 3.6e-7).
 const PROBE: f64 = 1e-4;
@@ -70,7 +71,6 @@ pub(crate) fn refined_maximum<L: TractionLaw, S: Structure>(
         problem.set_values(&values);
         problem.solve(&Guess::Solution(guess), newton)
     };
-    let force = |s: &Solution| s.output("force").unwrap_or(f64::NAN);
     let delta = coarse.solution.params[index::DELTA];
     let centre = at(delta, &coarse.solution)?;
     let (f0, f_coarse) = (force(&centre), force(&coarse.solution));
@@ -89,8 +89,9 @@ pub(crate) fn refined_maximum<L: TractionLaw, S: Structure>(
                 });
             }
             if let Ok(vertex) = at(delta + shift, &centre) {
-                let miss = (force(&vertex) - f0 - gain).abs();
-                if force(&vertex) >= f0 && miss <= MODEL_MISS * gain {
+                let f1 = force(&vertex);
+                let miss = (f1 - f0 - gain).abs();
+                if f1 >= f0 && miss <= MODEL_MISS * gain {
                     return Ok(Refined {
                         solution: vertex,
                         gain: miss + ROUNDING * f0.abs(),
