@@ -61,6 +61,7 @@ impl Continuation for Natural {
             -1.0
         };
         let mut ds = options.step.initial;
+        let corrector_newton = options.step.corrector(&options.newton);
         let mut previous: Option<Solution> = None;
         let mut current = start.clone();
         let free_indices = problem.free_parameters().to_vec();
@@ -95,7 +96,7 @@ impl Continuation for Natural {
                     .collect(),
                 _ => current.values.clone(),
             };
-            match problem.solve(&Guess::Values(&guess), &options.newton) {
+            match problem.solve(&Guess::Values(&guess), &corrector_newton) {
                 Ok(next) => {
                     let point = point_of(&next, ds);
                     flow = observer.on_point(&point, &next);

@@ -8,7 +8,8 @@ use crate::newton::NewtonOptions;
 
 /// Step-size control, shared by every algorithm: after an accepted step
 /// the step grows or shrinks by `target_iterations / iterations` (clamped to
-/// [1/2, 2], at most `max`); a failed step is halved.
+/// [1/2, 2], at most `max`); a failed step is halved. A corrector that
+/// would damp its Newton step below `corrector_min_damping` has failed.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct StepControl {
@@ -22,6 +23,12 @@ pub struct StepControl {
     pub max: f64,
     /// Newton iterations per step aimed at (≥ 1): fewer grow the step, more shrink it.
     pub target_iterations: usize,
+    /// Smallest damping factor a step's corrector may take, in (0, 1] (the
+    /// larger of this and `newton.min_damping` applies). A predictor that
+    /// needs its correction damped further is far from the branch: the
+    /// step is halved instead, which brings the predictor closer for the
+    /// price of one step, where each damped iteration costs a Jacobian.
+    pub corrector_min_damping: f64,
 }
 
 impl Default for StepControl {
@@ -31,6 +38,7 @@ impl Default for StepControl {
             min: 1e-10,
             max: 1.0,
             target_iterations: 4,
+            corrector_min_damping: 0.5,
         }
     }
 }
@@ -188,6 +196,15 @@ impl StepControl {
         let factor = (self.target_iterations as f64 / iterations.max(1) as f64).clamp(0.5, 2.0);
         (ds * factor).min(self.max)
     }
+
+    /// The Newton options of a step's corrector: `newton` with its damping
+    /// floor raised to [`StepControl::corrector_min_damping`].
+    pub(super) fn corrector(&self, newton: &NewtonOptions) -> NewtonOptions {
+        NewtonOptions {
+            min_damping: newton.min_damping.max(self.corrector_min_damping),
+            ..newton.clone()
+        }
+    }
 }
 
 impl ContinuationOptions {
@@ -211,6 +228,12 @@ impl ContinuationOptions {
                 s.target_iterations as f64,
                 s.target_iterations >= 1,
                 "[1, inf)",
+            ),
+            (
+                "step.corrector_min_damping",
+                s.corrector_min_damping,
+                s.corrector_min_damping > 0.0 && s.corrector_min_damping <= 1.0,
+                "(0, 1]",
             ),
             (
                 "max_steps",
@@ -257,6 +280,20 @@ mod tests {
         assert_eq!(o.max_steps, 500);
         assert_eq!(o.bounds.parameter_max, f64::INFINITY);
         assert_eq!(o.step.target_iterations, 4);
+        assert_eq!(o.step.corrector_min_damping, 0.5);
+    }
+
+    #[test]
+    fn corrector_damping_floor_is_the_larger_one() {
+        let step = StepControl::default();
+        let mut newton = NewtonOptions::default();
+        assert_eq!(step.corrector(&newton).min_damping, 0.5);
+        newton.min_damping = 0.75;
+        assert_eq!(step.corrector(&newton).min_damping, 0.75);
+        assert_eq!(
+            step.corrector(&newton).max_iterations,
+            newton.max_iterations
+        );
     }
 
     #[test]
@@ -273,6 +310,13 @@ mod tests {
         let e = o.validate().unwrap_err().to_string();
         assert!(
             e.contains("newton.jacobian_reuse = 1 is outside [0, 1)"),
+            "{e}"
+        );
+        let mut o = ContinuationOptions::default();
+        o.step.corrector_min_damping = 0.0;
+        let e = o.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("step.corrector_min_damping = 0 is outside (0, 1]"),
             "{e}"
         );
     }

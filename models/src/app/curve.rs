@@ -59,9 +59,10 @@ pub enum Ended {
     /// Stopped by an observer.
     Stopped,
     /// The film hangs free past the pull-off: the force fell below
-    /// `DETACHED_FORCE` of the branch's largest and the continuation
-    /// could go no further (with no load and no pretension the film's
-    /// tension vanishes with it, and the equations divide by it).
+    /// `DETACHED_FORCE` of the branch's largest. The curve ends there
+    /// (or where the continuation could go no further: with no load and
+    /// no pretension the film's tension vanishes with it, and the
+    /// equations divide by it).
     Detached,
     /// The continuation failed: the points before the failure, and why.
     Failed(String),
@@ -184,10 +185,13 @@ pub fn check_h_max(h_max: f64) -> Result<f64, AppError> {
 /// of points traced after each; once `cancel` is raised the branch ends
 /// after its current point ([`Ended::Stopped`]) and what was traced is returned.
 ///
-/// A continuation that fails after its first point ends the curve there:
-/// [`Ended::Detached`] where the force has vanished (below
-/// `DETACHED_FORCE` of the largest), else [`Ended::Failed`], with the
-/// points before the failure, which the caller reports as a failure.
+/// The curve ends as [`Ended::Detached`] at its first point whose force
+/// has vanished (below `DETACHED_FORCE` of the largest before it): past
+/// it the film hangs free and the branch carries no information. A
+/// continuation that fails after its first point ends the curve there:
+/// [`Ended::Detached`] where the force has vanished, else
+/// [`Ended::Failed`], with the points before the failure, which the
+/// caller reports as a failure.
 ///
 /// # Errors
 /// [`AppError`] for bad input, a continuation that fails before its first
@@ -222,11 +226,16 @@ fn curve_on<S: Structure>(
     // The solutions of the last two accepted points.
     let (mut before, mut last): (Option<Solution>, Option<Solution>) = (None, None);
     let mut traced = 0;
+    // The largest force so far, and whether the film has let go since.
+    let (mut peak, mut let_go) = (0.0_f64, false);
     let mut keep = OnPoint(|_: &BranchPoint, s: &Solution| {
         before = last.replace(s.clone());
         traced += 1;
         progress(traced);
-        if cancel.is_cancelled() {
+        let force = s.output("force").unwrap_or(f64::NAN).abs();
+        peak = peak.max(force);
+        let_go = peak > 0.0 && force <= DETACHED_FORCE * peak;
+        if cancel.is_cancelled() || let_go {
             Flow::Stop
         } else {
             Flow::Continue
@@ -291,6 +300,7 @@ fn curve_on<S: Structure>(
             Ended::ContactClosed
         }
         (None, Some(StopReason::OutputBound { output })) => Ended::OutputBound(output),
+        (None, Some(StopReason::StoppedByObserver)) if let_go => Ended::Detached,
         // The curve sets no events.
         (None, Some(StopReason::StoppedByObserver | StopReason::Event { .. }) | None) => {
             Ended::Stopped

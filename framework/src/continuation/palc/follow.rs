@@ -85,6 +85,7 @@ impl Palc {
         }
         let mut direction: Vec<f64> = tau.iter().zip(&run.weights).map(|(t, w)| t * w).collect();
         let mut remeshes = 0;
+        let corrector_newton = options.step.corrector(&options.newton);
         while run.branch.points.len() <= options.max_steps {
             let system = run.problem.discretised(&active);
             let predicted: Vec<f64> = u.iter().zip(&tau).map(|(x, t)| x + ds * t).collect();
@@ -94,7 +95,7 @@ impl Palc {
                 direction: &direction,
                 ds,
             };
-            let corrected = newton::solve(&corrector, predicted, &options.newton, solver);
+            let corrected = newton::solve(&corrector, predicted, &corrector_newton, solver);
             let (u_new, iterations) = match corrected {
                 Ok(report) => (report.last_iterate.clone(), report.iterations),
                 Err(e) => {
