@@ -14,6 +14,10 @@ use super::palc::{Folds, Palc};
 use crate::model::Model;
 use crate::problem::{BvpProblem, Solution};
 
+/// Share of a guarded output's allowed change that a step is sized to
+/// predict ([`Run::guarded_step`]), leaving room for the branch's curvature.
+const PREDICTED_SHARE: f64 = 0.8;
+
 /// State shared by the steps of one run.
 pub(super) struct Run<'a, M: Model + Clone> {
     /// The problem, its parameters set from the start.
@@ -211,17 +215,37 @@ impl<M: Model + Clone> Run<'_, M> {
     /// the tangents) or jumps in a guarded output from `last`, while the
     /// step `ds` can still be halved.
     pub(super) fn rejected(&self, point: &BranchPoint, last: &[f64], cos: f64, ds: f64) -> bool {
+        let jump = self
+            .guarded(last)
+            .any(|(j, allowed)| (point.outputs[j] - last[j]).abs() > allowed);
+        (cos.acos() > self.palc.guards.max_angle || jump) && ds > self.options.step.min * 2.0
+    }
+
+    /// The guarded outputs' indices, each with the change of it from
+    /// `last` that a step may make.
+    fn guarded<'b>(&'b self, last: &'b [f64]) -> impl Iterator<Item = (usize, f64)> + 'b {
         let guards = &self.palc.guards;
-        let jump = point
-            .outputs
+        self.branch
+            .output_names
             .iter()
             .zip(last)
-            .zip(&self.branch.output_names)
-            .filter(|(_, name)| {
+            .enumerate()
+            .filter(|(_, (name, _))| {
                 guards.guarded_outputs.is_empty() || guards.guarded_outputs.contains(name)
             })
-            .any(|((a, b), _)| (a - b).abs() > guards.max_output_change * b.abs().max(1.0));
-        (cos.acos() > guards.max_angle || jump) && ds > self.options.step.min * 2.0
+            .map(|(j, (_, b))| (j, guards.max_output_change * b.abs().max(1.0)))
+    }
+
+    /// `ds` shortened so that no guarded output, moving along its `slopes`
+    /// from `last`, is predicted to change by more than [`PREDICTED_SHARE`]
+    /// of what the guard allows: a step the guard rejects costs a corrector.
+    /// Never below the smallest step the guard applies to.
+    pub(super) fn guarded_step(&self, ds: f64, slopes: &[f64], last: &[f64]) -> f64 {
+        let floor = self.options.step.min * 2.0;
+        self.guarded(last)
+            .map(|(j, allowed)| PREDICTED_SHARE * allowed / slopes[j].abs())
+            .fold(ds, f64::min)
+            .max(floor.min(ds))
     }
 
     pub(super) fn stop_reason(&self, point: &BranchPoint) -> Option<StopReason> {

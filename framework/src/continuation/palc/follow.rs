@@ -87,6 +87,9 @@ impl Palc {
         let mut remeshes = 0;
         let corrector_newton = options.step.corrector(&options.newton);
         while run.branch.points.len() <= options.max_steps {
+            if let Some(last) = run.branch.points.last() {
+                ds = run.guarded_step(ds, &slopes, &last.outputs);
+            }
             let system = run.problem.discretised(&active);
             let predicted: Vec<f64> = u.iter().zip(&tau).map(|(x, t)| x + ds * t).collect();
             let corrector = Arclength {
