@@ -2,12 +2,12 @@
 //! determinant between the right steps, located to 1e-10 against the
 //! discrete problem's own eigenvalue, switched onto the other branch (which
 //! solves the discrete problem and follows the weakly nonlinear relations
-//! and, for the pitchfork, the exact quadrature relation); a fold is not a
-//! branch point.
+//! and, for the pitchfork, the exact quadrature relation). That a fold is
+//! not one: `fold_not_branch_point.rs`.
 
 use tabor_framework::prelude::*;
 use tabor_framework::testing::manufactured::Eigenvalue;
-use tabor_framework::testing::{Bratu, Pitchfork, Transcritical, BRATU_FOLD};
+use tabor_framework::testing::{Pitchfork, Transcritical};
 
 /// The discrete eigenvalue near `k²` on `intervals` uniform intervals:
 /// `u'' + μ u = 0`, `u(0) = u(π) = 0`, `u'(0) = 1` with `μ` free (the
@@ -313,53 +313,6 @@ fn transcritical_located_and_switched_on_both_sides() {
     }
     // The two halves lie on opposite sides of the branch point.
     assert_ne!(sides_seen[0], sides_seen[1]);
-}
-
-#[test]
-fn a_fold_is_not_a_branch_point() {
-    let mesh = Mesh::uniform(0.0, 1.0, 40).unwrap();
-    let mut problem = BvpProblem::new(Bratu, Scheme::Collocation, mesh).unwrap();
-    problem.set("lambda", 0.5).unwrap();
-    let start = problem
-        .solve(
-            &Guess::Function(&|_| vec![0.0, 0.0]),
-            &NewtonOptions::default(),
-        )
-        .unwrap();
-    let options = ContinuationOptions {
-        step: StepControl {
-            initial: 0.1,
-            max: 0.5,
-            ..Default::default()
-        },
-        bounds: Bounds {
-            outputs: vec![("slope_a".into(), -1.0, 12.0)],
-            ..Default::default()
-        },
-        ..Default::default()
-    };
-    let palc = Palc {
-        branch_points: BranchPoints {
-            mode: BranchPointMode::Locate,
-            ..Default::default()
-        },
-        ..Palc::default()
-    };
-    let branch = palc
-        .run(&problem, &start, "lambda", &options, &mut ())
-        .unwrap();
-    let fold = branch.specials_of(&SpecialKind::Fold).next().unwrap();
-    assert!(
-        (fold.parameter - BRATU_FOLD).abs() < 1e-6,
-        "{}",
-        fold.parameter
-    );
-    assert_eq!(
-        branch.specials_of(&SpecialKind::Bifurcation).count(),
-        0,
-        "{:?}",
-        branch.specials
-    );
 }
 
 #[test]

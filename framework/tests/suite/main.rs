@@ -13,6 +13,7 @@ mod cusp;
 mod domain;
 mod events;
 mod fold_location;
+mod fold_not_branch_point;
 mod gauss_orders;
 mod jacobian_vs_fd;
 mod linear_paths;

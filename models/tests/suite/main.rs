@@ -16,6 +16,7 @@ mod plate_limit;
 mod plate_macro;
 mod plate_pressure;
 mod plate_stretch;
+mod plate_stretch_inputs;
 mod si_table;
 mod structure;
 mod trust;

@@ -1,6 +1,7 @@
 //! The bad-input corpus of the command line: every defect class exits 2
 //! with one stderr line naming the parameter as the user wrote it (a flag,
-//! a path), and never panics. Configuration files: `cli_bad_config.rs`.
+//! a path), and never panics. Configuration files: `cli_bad_config.rs`;
+//! `curve` and `macro`: `cli_bad_macro.rs`.
 
 use crate::common::{assert_all_rejected, leak, scratch, write};
 
@@ -9,7 +10,7 @@ const SI: [&str; 10] = [
 ];
 
 /// `cmd` with `head` (e.g. the SI input), then `extra`.
-fn args(head: &[&'static str], extra: &[&'static str]) -> Vec<&'static str> {
+pub(crate) fn args(head: &[&'static str], extra: &[&'static str]) -> Vec<&'static str> {
     head.iter().chain(extra).copied().collect()
 }
 
@@ -318,59 +319,6 @@ fn command_line_corpus() {
             "invalid value 'lambda-q'",
         ),
         (sweep(&[]), "--out <OUT>"),
-        // Curve and macro.
-        (
-            d("curve", &["--out", csv, "--h-max", "nan"]),
-            "--h-max = NaN is outside (-0.2, inf)",
-        ),
-        (
-            d("curve", &["--out", csv, "--h-max", "-1"]),
-            "--h-max = -1 is outside",
-        ),
-        (d("curve", &[]), "--out <OUT>"),
-        (
-            vec!["macro", "--gamma-bar", "-1", "--alpha", "0.1"],
-            "--gamma-bar = -1 is outside (0, inf)",
-        ),
-        (
-            vec!["macro", "--gamma-bar", "0.05", "--alpha", "0"],
-            "--alpha = 0 is outside",
-        ),
-        (
-            macro_(&["--t-pre-bar", "-1"]),
-            "--t-pre-bar = -1 is outside [0, inf)",
-        ),
-        (
-            macro_(&["--p-bar", "-1"]),
-            "--p-bar = -1 is outside [0, inf)",
-        ),
-        (macro_(&["--nu", "0.6"]), "--nu = 0.6 is outside (-1, 0.5)"),
-        (macro_(&["--a-max", "-1"]), "--a-max = -1 is outside"),
-        (macro_(&["--a-max", "-inf"]), "--a-max = -inf is outside"),
-        (
-            vec!["macro", "--alpha", "0.1"],
-            "--gamma-bar is required with --alpha",
-        ),
-        // One name, one quantity: SI and dimensionless macro input do not mix.
-        (
-            macro_(&["--gamma", "0.2"]),
-            "--gamma and --gamma-bar cannot be combined",
-        ),
-        (
-            macro_(&["--t-pre", "0.1"]),
-            "--t-pre and --gamma-bar cannot be combined",
-        ),
-        (
-            vec!["macro", "--et", "340", "--gamma", "0.2", "--rs", "4e-7"],
-            "--rf is required (or give --gamma-bar and --alpha)",
-        ),
-        (
-            vec![
-                "macro", "--et", "340", "--gamma", "-0.2", "--rs", "4e-7", "--rf", "2e-6",
-            ],
-            "--gamma = -0.2 is outside (0, inf)",
-        ),
-        (vec!["macro", "--z0", "1e-9"], "unexpected argument '--z0'"),
         // Laws: the flag, the text and the accepted spellings.
         (
             d("pulloff", &["--law", "hertz"]),

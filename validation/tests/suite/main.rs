@@ -6,6 +6,7 @@
 mod cli;
 mod cli_bad_config;
 mod cli_bad_input;
+mod cli_bad_macro;
 mod cli_infer;
 mod cli_laws;
 mod cli_map;
