@@ -143,26 +143,10 @@ impl Curve {
     }
 }
 
-/// Force, relative to the branch's largest, below which a branch whose
-/// continuation fails past its pull-off ends as [`Ended::Detached`]: a
-/// short-ranged law (Morse, Rydberg) lets go of the film entirely within a
+/// Force, relative to the largest before it, at or below which the curve
+/// ends as [`Ended::Detached`]: a short-ranged law (Morse, Rydberg) lets go of the film entirely within a
 /// few z0 of the pull-off (2e-31 of it at λ_E = 1, `morse:0.5`).
 pub const DETACHED_FORCE: f64 = 1e-12;
-
-/// Whether `points` went past their largest force to one below
-/// [`DETACHED_FORCE`] of it at the end.
-fn detached(points: &[CurvePoint]) -> bool {
-    let force = |p: &CurvePoint| p.f.abs();
-    let Some(peak) =
-        (0..points.len()).max_by(|&i, &j| force(&points[i]).total_cmp(&force(&points[j])))
-    else {
-        return false;
-    };
-    let largest = force(&points[peak]);
-    peak + 1 < points.len()
-        && largest > 0.0
-        && force(&points[points.len() - 1]) <= DETACHED_FORCE * largest
-}
 
 /// Smallest `h_max` accepted, exclusive: the branch starts at `H = −0.2`.
 pub const H_MAX_ABOVE: f64 = -0.2;
@@ -226,7 +210,8 @@ fn curve_on<S: Structure>(
     // The solutions of the last two accepted points.
     let (mut before, mut last): (Option<Solution>, Option<Solution>) = (None, None);
     let mut traced = 0;
-    // The largest force so far, and whether the film has let go since.
+    // The largest force so far, and whether the film has let go at the
+    // last point (the branch's last, also where its continuation failed).
     let (mut peak, mut let_go) = (0.0_f64, false);
     let mut keep = OnPoint(|_: &BranchPoint, s: &Solution| {
         before = last.replace(s.clone());
@@ -272,7 +257,7 @@ fn curve_on<S: Structure>(
         .collect();
     let steps = branch.points.len().saturating_sub(1);
     let ended = match (failed, branch.stop.clone()) {
-        (Some(_), _) if detached(&points) => Ended::Detached,
+        (Some(_), _) if let_go => Ended::Detached,
         (Some(reason), _) => Ended::Failed(reason),
         (None, Some(StopReason::ParameterBound)) if direction == Direction::Decreasing => {
             Ended::ReachedStart

@@ -23,8 +23,8 @@ use crate::traction::TractionLaw;
 
 /// Step in `s` (ln of the tension) of the first attempt; failures halve it.
 /// 2 takes ⌈s0/2⌉ steps from `s0 = ln(1 + 10³·scale)` ≥ 6.9 where 1.5 took
-/// ⌈s0/1.5⌉: 3–8 % fewer instructions per cold pull-off, the same F_c on 79
-/// sampled cold pull-offs (docs/notes.md).
+/// ⌈s0/1.5⌉: 3–8 % fewer instructions per cold pull-off, the same F_c on the
+/// 79 of 80 sampled cold pull-offs that converge (docs/notes.md).
 const STEP: f64 = 2.0;
 /// Weight of the states in the arclength of the homotopy continuation.
 const THETA: f64 = 1e-3;
