@@ -249,10 +249,14 @@ impl<M: Model> Assembly<'_, M> {
         let mut derivatives =
             rhs_derivatives::<M, N>(self.model, self.params, (self.active, &u[pbase..]));
         if let Scheme::Gauss { points } = self.scheme {
+            let mut p = self.params.to_vec();
+            for (&i, &v) in self.active.iter().zip(&u[pbase..]) {
+                p[i] = v;
+            }
             gauss::jacobian_blocks(
                 (x, points),
-                (m, k),
-                &u[..pbase],
+                (m, self.active),
+                (&u[..pbase], &p),
                 (&self.stages, &mut derivatives),
                 &mut jac.blocks,
             );

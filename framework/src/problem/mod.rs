@@ -143,7 +143,7 @@ impl<M: Model> BvpProblem<M> {
                 scheme: self.scheme,
                 params: &self.values,
                 active,
-                stages: Default::default(),
+                stages: self.stages.snapshot(),
             },
         }
     }

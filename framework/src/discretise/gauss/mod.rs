@@ -22,11 +22,14 @@
 //! a guess between meshes).
 
 mod assemble;
+mod cache;
 mod local_lu;
+mod stage_lu;
 mod stages;
 mod tableau;
 
-pub(crate) use assemble::{jacobian_blocks, residuals, slopes, StageCache};
+pub(crate) use assemble::{jacobian_blocks, residuals, slopes};
+pub(crate) use cache::StageCache;
 pub(crate) use stages::Derivatives;
 pub use tableau::POINTS;
 pub(crate) use tableau::{gauss_legendre, Tableau};

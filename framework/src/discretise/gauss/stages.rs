@@ -11,7 +11,7 @@
 //! stage `j`; its factors also condense the stages out of the interval's
 //! Jacobian block (see [`super::assemble`]).
 
-use super::local_lu::LocalLu;
+use super::stage_lu::StageLu;
 use super::tableau::Tableau;
 use crate::model::Model;
 use crate::scalar::Scalar;
@@ -40,7 +40,7 @@ pub(crate) struct Start<'a> {
     /// The slopes (`s × m`).
     pub slopes: &'a [f64],
     /// The factored stage matrix.
-    pub lu: Option<&'a LocalLu>,
+    pub lu: Option<&'a StageLu>,
 }
 
 /// How the stage equations of an interval were solved.
@@ -76,10 +76,12 @@ pub(crate) struct StageSolver {
     /// at the last iterate before convergence.
     pub derivatives: Vec<f64>,
     /// Factors of the stage matrix at those derivatives.
-    pub lu: LocalLu,
+    pub lu: StageLu,
     state: Vec<f64>,
     values: Vec<f64>,
     step: Vec<f64>,
+    /// Working storage of the stage matrix's solves.
+    gather: Vec<f64>,
 }
 
 impl StageSolver {
@@ -90,10 +92,11 @@ impl StageSolver {
             width: m + k,
             slopes: vec![0.0; s * m],
             derivatives: vec![0.0; s * m * (m + k)],
-            lu: LocalLu::default(),
+            lu: StageLu::default(),
             state: vec![0.0; m],
             values: vec![0.0; s * m],
             step: vec![0.0; s * m],
+            gather: Vec::with_capacity(s * m),
         }
     }
 
@@ -150,7 +153,7 @@ impl StageSolver {
             for ((d, k), f) in self.step.iter_mut().zip(&self.slopes).zip(&self.values) {
                 *d = f - k;
             }
-            self.lu.solve(&mut self.step);
+            self.lu.solve(&mut self.step, &mut self.gather);
             let (mut largest, mut change) = (0.0_f64, 0.0_f64);
             for (k, d) in self.slopes.iter_mut().zip(&self.step) {
                 *k += d;
@@ -181,7 +184,7 @@ impl StageSolver {
         model: &M,
         interval: Interval,
         (ya, p): (&[f64], &[f64]),
-        lu: &LocalLu,
+        lu: &StageLu,
     ) -> Result<(), ()> {
         let m = self.m;
         let s = interval.tableau.points();
@@ -194,7 +197,7 @@ impl StageSolver {
             for ((d, k), f) in self.step.iter_mut().zip(&self.slopes).zip(&self.values) {
                 *d = f - k;
             }
-            lu.solve(&mut self.step);
+            lu.solve(&mut self.step, &mut self.gather);
             let (mut largest, mut change) = (0.0_f64, 0.0_f64);
             for (k, d) in self.slopes.iter_mut().zip(&self.step) {
                 *k += d;
@@ -265,25 +268,8 @@ impl StageSolver {
 
     /// Factor `I − h [a_jl F_j]` from the stored derivatives.
     fn factor_stage_matrix(&mut self, interval: Interval) -> Result<(), ()> {
-        let (m, w) = (self.m, self.width);
-        let tableau = interval.tableau;
-        let s = tableau.points();
-        let n = s * m;
-        let matrix = self.lu.matrix(n);
-        for j in 0..s {
-            for q in 0..m {
-                let row = &mut matrix[(j * m + q) * n..(j * m + q + 1) * n];
-                let fy = &self.derivatives[(j * m + q) * w..(j * m + q) * w + m];
-                for l in 0..s {
-                    let a = interval.h * tableau.a[j * s + l];
-                    for r in 0..m {
-                        row[l * m + r] = -a * fy[r];
-                    }
-                }
-                row[j * m + q] += 1.0;
-            }
-        }
-        self.lu.factor().map_err(|_| ())
+        self.lu
+            .factor(interval, self.m, &self.derivatives, self.width)
     }
 
     /// The interval's residual `(y_b − y_a)/h − Σ_j b_j K_j` in the scalar
@@ -324,6 +310,7 @@ impl StageSolver {
         let mut slopes: Vec<D> = self.slopes.iter().map(|&k| D::from(k)).collect();
         let mut state = vec![D::from(0.0); m];
         let mut correction = vec![D::from(0.0); s * m];
+        let mut gather = Vec::with_capacity(s * m);
         let steps = if is_real { 0 } else { DUAL_STEPS };
         for _ in 0..steps {
             for j in 0..s {
@@ -334,7 +321,7 @@ impl StageSolver {
             for (c, &k) in correction.iter_mut().zip(&slopes) {
                 *c -= k;
             }
-            self.lu.solve(&mut correction);
+            self.lu.solve(&mut correction, &mut gather);
             for (k, &c) in slopes.iter_mut().zip(&correction) {
                 *k += c;
             }
@@ -353,8 +340,9 @@ impl StageSolver {
     /// `m × (2m + k)`) with the stages condensed out: `X = M⁻¹ [F_j | P_j]`
     /// is `∂K/∂(y_a, p)` by the implicit function theorem, so
     /// `∂r/∂y_a = −I/h − Σ b_j X_j^y`, `∂r/∂y_b = I/h`, `∂r/∂p = −Σ b_j X_j^p`.
-    /// Call after a successful [`StageSolver::solve`].
-    pub fn condensed_block(&self, interval: Interval, block: &mut [f64]) {
+    /// Call after a successful [`StageSolver::solve`]. Returns `X`
+    /// (row-major `s m × (m + k)`), the slopes' sensitivities.
+    pub fn condensed_block(&self, interval: Interval, block: &mut [f64]) -> Vec<f64> {
         let (m, w) = (self.m, self.width);
         let k = w - m;
         let s = interval.tableau.points();
@@ -376,5 +364,6 @@ impl StageSolver {
             row[q] -= 1.0 / interval.h;
             row[m + q] += 1.0 / interval.h;
         }
+        x
     }
 }
