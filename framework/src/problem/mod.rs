@@ -250,6 +250,7 @@ impl<M: Model> BvpProblem<M> {
         let report = self.solver.with(options.linear_algebra, |solver| {
             newton::solve(&system, u0, options, solver)
         })?;
+        system.keep_stages();
         let mut solution = self.solution_from(&report.last_iterate, &self.free);
         solution.newton_iterations = report.iterations;
         solution.newton_residual = report.residual_norms.last().copied().unwrap_or(f64::NAN);

@@ -15,6 +15,13 @@ pub struct Discretised<'a, M: Model> {
 }
 
 impl<M: Model> Discretised<'_, M> {
+    /// Hand the stage slopes of the last evaluation (the Gauss scheme's;
+    /// nothing for the others) to the problem's dense output: called once
+    /// the system's iterate has converged, whose solution is built next.
+    pub(crate) fn keep_stages(&self) {
+        self.problem.stages.adopt(&self.assembly.stages);
+    }
+
     /// Number of residual rows (interval rows and boundary rows).
     pub fn equations(&self) -> usize {
         let m = self.problem.model.states();

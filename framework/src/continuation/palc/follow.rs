@@ -126,6 +126,7 @@ impl Palc {
                 Ok(found) => found,
                 Err(e) => return Err((ContinuationFailure::NoTangent(e), ds)),
             };
+            system.keep_stages();
             let cos = dot(&run.weights, &tau_new, &tau).clamp(-1.0, 1.0);
             let estimate_new = if adapt {
                 run.estimate(&u_new).map_err(|e| (e, ds))?

@@ -159,6 +159,18 @@ impl StageCache {
         }
     }
 
+    /// Take over a copy of `other`'s entries (nothing if either is in use):
+    /// a converged system hands its stages to the dense output of the
+    /// solution it found.
+    pub fn adopt(&self, other: &StageCache) {
+        if Arc::ptr_eq(&self.0, &other.0) {
+            return;
+        }
+        if let (Ok(mut mine), Ok(theirs)) = (self.0.try_lock(), other.0.try_lock()) {
+            mine.clone_from(&theirs);
+        }
+    }
+
     /// A cache of its own holding a copy of this one's entries (empty if
     /// this one is in use): a new system's start from the last solution's
     /// stages, which that system's iterates then never overwrite.

@@ -60,31 +60,44 @@ impl StageLu {
             }
         }
         let read_states: Vec<usize> = (0..m).filter(|&q| read_state[q]).collect();
-        let r = read_states.len();
+        let (r, nr) = (read_states.len(), self.read.len());
         // Row (j, q) of M over the read columns (l, r), in `read` order.
-        let row_of = |j: usize, q: usize, out: &mut Vec<f64>| {
+        let row_of = |j: usize, q: usize, out: &mut [f64]| {
             let fy = &derivatives[(j * m + q) * w..(j * m + q) * w + m];
-            let first = out.len();
-            for l in 0..s {
+            for (l, block) in out.chunks_exact_mut(r).enumerate() {
                 let a = interval.h * tableau.a[j * s + l];
-                out.extend(read_states.iter().map(|&c| -a * fy[c]));
+                if r == m {
+                    block.iter_mut().zip(fy).for_each(|(e, &d)| *e = -a * d);
+                } else {
+                    block
+                        .iter_mut()
+                        .zip(&read_states)
+                        .for_each(|(e, &c)| *e = -a * fy[c]);
+                }
             }
             if let Some(t) = read_states.iter().position(|&c| c == q) {
-                out[first + j * r + t] += 1.0;
+                out[j * r + t] += 1.0;
             }
         };
-        let mut rows = Vec::with_capacity(n * n);
         self.coupling.clear();
+        self.coupling.resize(self.unread.len() * nr, 0.0);
+        let matrix = self.lu.matrix(nr);
+        let (mut read_row, mut unread_row) = (0, 0);
         for j in 0..s {
             for q in 0..m {
-                match read_state[q] {
-                    true => row_of(j, q, &mut rows),
-                    false => row_of(j, q, &mut self.coupling),
+                if read_state[q] {
+                    row_of(j, q, &mut matrix[read_row * nr..(read_row + 1) * nr]);
+                    read_row += 1;
+                } else {
+                    row_of(
+                        j,
+                        q,
+                        &mut self.coupling[unread_row * nr..(unread_row + 1) * nr],
+                    );
+                    unread_row += 1;
                 }
             }
         }
-        let nr = self.read.len();
-        self.lu.matrix(nr).copy_from_slice(&rows);
         self.lu.factor().map_err(|_| ())
     }
 
