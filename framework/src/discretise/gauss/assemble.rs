@@ -37,10 +37,12 @@ pub(crate) fn residuals<M: Model, D: Scalar>(
     let mut solver = StageSolver::new(points, m, 0);
     let p_real: Vec<f64> = p.iter().map(|v| v.re()).collect();
     let mut predicted = Vec::with_capacity(size);
+    let mut ya = Vec::with_capacity(m);
     cache.with((x, size), |cache| {
         for (i, r) in out.chunks_exact_mut(m).enumerate() {
             let ends = ends(values, i, m);
-            let ya: Vec<f64> = ends.0.iter().map(|v| v.re()).collect();
+            ya.clear();
+            ya.extend(ends.0.iter().map(|v| v.re()));
             let start = cache.start(i, (&ya, &p_real), &mut predicted);
             let solved = solver.residual(
                 model,

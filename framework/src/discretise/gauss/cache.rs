@@ -80,12 +80,16 @@ impl Cached {
         predicted.extend_from_slice(&self.slopes[i * size..(i + 1) * size]);
         if let Some(x) = &self.sensitivity[i] {
             let (m, at) = (ya.len(), &self.at[i]);
-            let delta: Vec<f64> = (0..m)
-                .map(|r| ya[r] - at[r])
-                .chain(self.active.iter().map(|&a| p[a] - at[m + a]))
-                .collect();
-            for (k, row) in predicted.iter_mut().zip(x.chunks_exact(delta.len())) {
-                *k += row.iter().zip(&delta).map(|(x, d)| x * d).sum::<f64>();
+            let w = m + self.active.len();
+            let change = |c: usize| match c < m {
+                true => ya[c] - at[c],
+                false => p[self.active[c - m]] - at[m + self.active[c - m]],
+            };
+            for c in (0..w).filter(|&c| change(c) != 0.0) {
+                let d = change(c);
+                for (k, row) in predicted.iter_mut().zip(x.chunks_exact(w)) {
+                    *k += row[c] * d;
+                }
             }
         }
         Some(Start {

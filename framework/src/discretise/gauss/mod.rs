@@ -13,8 +13,11 @@
 //! the global system keeps the two-node block structure of the other
 //! schemes and its banded solver, and continuation, fold location and
 //! adaptivity apply unchanged. (COLNEW updates the stages with the global
-//! Newton step; here they are re-solved for each global iterate, which
-//! costs a few local iterations and gives the same discrete solution.)
+//! Newton step; here they are re-solved for each global iterate, started
+//! from that same linear update ([`cache`]), which costs a chord iteration
+//! or two and gives the same discrete solution.) States that nothing reads,
+//! such as running integrals, are eliminated from the stage matrix
+//! ([`stage_lu`]).
 //!
 //! The collocation points lie strictly inside each interval, so the
 //! equations never evaluate `f` at a mesh node; a singular term's limit at

@@ -82,6 +82,8 @@ pub(crate) struct StageSolver {
     step: Vec<f64>,
     /// Working storage of the stage matrix's solves.
     gather: Vec<f64>,
+    /// Working storage for the real parts of a residual's arguments.
+    reals: Vec<f64>,
 }
 
 impl StageSolver {
@@ -97,6 +99,7 @@ impl StageSolver {
             values: vec![0.0; s * m],
             step: vec![0.0; s * m],
             gather: Vec::with_capacity(s * m),
+            reals: Vec::new(),
         }
     }
 
@@ -290,8 +293,11 @@ impl StageSolver {
     ) -> Solved {
         let m = self.m;
         let s = interval.tableau.points();
-        let real = |v: &[D]| -> Vec<f64> { v.iter().map(|d| d.re()).collect() };
-        let (ya_real, yb_real) = (real(ya), real(yb));
+        // The real parts, in storage kept between calls.
+        let mut reals = std::mem::take(&mut self.reals);
+        reals.clear();
+        reals.extend(ya.iter().chain(yb).chain(p).map(|d| d.re()));
+        let (ends, p_real) = reals.split_at(2 * m);
         // Every scalar type but `f64` itself is wider than 8 bytes; only
         // `f64` may take the chord, whose matrix is not the exact one the
         // dual parts need.
@@ -299,20 +305,29 @@ impl StageSolver {
         let solved = self.solve_real(
             model,
             interval,
-            ((&ya_real, &yb_real), &real(p)),
+            (ends.split_at(m), p_real),
             (start, derivatives),
             is_real,
         );
+        self.reals = reals;
         if solved == Solved::Failed {
             out.iter_mut().for_each(|o| *o = D::from(f64::NAN));
+            return solved;
+        }
+        if is_real {
+            for q in 0..m {
+                let sum: f64 = (0..s)
+                    .map(|j| self.slopes[j * m + q] * interval.tableau.b[j])
+                    .sum();
+                out[q] = (yb[q] - ya[q]) / interval.h - D::from(sum);
+            }
             return solved;
         }
         let mut slopes: Vec<D> = self.slopes.iter().map(|&k| D::from(k)).collect();
         let mut state = vec![D::from(0.0); m];
         let mut correction = vec![D::from(0.0); s * m];
         let mut gather = Vec::with_capacity(s * m);
-        let steps = if is_real { 0 } else { DUAL_STEPS };
-        for _ in 0..steps {
+        for _ in 0..DUAL_STEPS {
             for j in 0..s {
                 Self::stage_state(interval, j, ya, &slopes, &mut state);
                 let x = interval.xa + interval.tableau.c[j] * interval.h;
