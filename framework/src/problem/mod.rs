@@ -37,8 +37,10 @@ pub struct BvpProblem<M: Model> {
     pub mesh: Mesh,
     /// The linear solver kept between solves and continuation runs (see `cache`).
     pub(crate) solver: SolverCache,
-    /// The Gauss scheme's stage slopes of the last dense output, the start
-    /// of the next (see `gauss::StageCache`), shared like `solver`.
+    /// The Gauss scheme's stage slopes of the last solution: the start of
+    /// its dense output and of the next system's stage solves, and where a
+    /// converged system leaves its own (see `gauss::StageCache`); shared
+    /// like `solver`.
     pub(crate) stages: gauss::StageCache,
 }
 
@@ -133,8 +135,18 @@ impl<M: Model> BvpProblem<M> {
     }
 
     /// The discrete system with the given active parameters (free ones and,
-    /// for continuation, the continued one last).
+    /// for continuation, the continued one last). Its Gauss stages start
+    /// from those of the problem's last solution (see `gauss::StageCache`).
     pub fn discretised<'a>(&'a self, active: &'a [usize]) -> Discretised<'a, M> {
+        self.discretised_from(active, self.stages.snapshot())
+    }
+
+    /// [`BvpProblem::discretised`] with the Gauss stages starting from `stages`.
+    fn discretised_from<'a>(
+        &'a self,
+        active: &'a [usize],
+        stages: gauss::StageCache,
+    ) -> Discretised<'a, M> {
         Discretised {
             problem: self,
             assembly: Assembly {
@@ -143,7 +155,7 @@ impl<M: Model> BvpProblem<M> {
                 scheme: self.scheme,
                 params: &self.values,
                 active,
-                stages: self.stages.snapshot(),
+                stages,
             },
         }
     }
@@ -246,7 +258,12 @@ impl<M: Model> BvpProblem<M> {
         options.validate()?;
         let values = self.nodal_values(guess)?;
         let u0 = self.unknowns(&values, &self.free);
-        let system = self.discretised(&self.free);
+        // A guess function is no solution: its stages start from the
+        // secant, not from an unrelated solution's.
+        let system = match guess {
+            Guess::Function(_) => self.discretised_from(&self.free, Default::default()),
+            _ => self.discretised(&self.free),
+        };
         let report = self.solver.with(options.linear_algebra, |solver| {
             newton::solve(&system, u0, options, solver)
         })?;

@@ -18,12 +18,14 @@ use super::stages::{Solved, StageSolver, Start};
 /// fails from it is retried from the secant.
 ///
 /// Each discretised system (one continuation step's corrector, one solve)
-/// has its own, so a rejected step's iterates never become the next
-/// step's start; it begins as a copy of the cache a problem keeps for its
-/// dense output ([`StageCache::snapshot`]), which holds the stages of the
-/// last solution. Shared by clones; a caller that finds it in use (another
-/// thread) works with a fresh one, and a cache of another mesh is
-/// discarded.
+/// has its own, so a failed corrector's iterates never become the next
+/// step's start; it begins as a copy ([`StageCache::snapshot`]) of the
+/// cache a problem keeps for its dense output, which holds the stages of
+/// the last converged point (accepted by the step control or not), and a
+/// converged system hands its own back ([`StageCache::adopt`]). A solve
+/// from a guess that is no solution starts empty. Shared by clones; a
+/// caller that finds it in use (another thread) works with a fresh one,
+/// and a cache of another mesh is discarded.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct StageCache(Arc<Mutex<Cached>>);
 
@@ -78,8 +80,11 @@ impl Cached {
         let size = self.slopes.len() / self.known.len();
         predicted.clear();
         predicted.extend_from_slice(&self.slopes[i * size..(i + 1) * size]);
-        if let Some(x) = &self.sensitivity[i] {
-            let (m, at) = (ya.len(), &self.at[i]);
+        let (m, at) = (ya.len(), &self.at[i]);
+        // Sensitivities apply to the parameters they were taken in (a clone
+        // that has since gained a parameter starts from the slopes alone).
+        let same_layout = at.len() == m + p.len() && self.active.iter().all(|&a| a < p.len());
+        if let (Some(x), true) = (&self.sensitivity[i], same_layout) {
             let w = m + self.active.len();
             let change = |c: usize| match c < m {
                 true => ya[c] - at[c],

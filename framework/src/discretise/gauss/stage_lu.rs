@@ -61,6 +61,11 @@ impl StageLu {
         }
         let read_states: Vec<usize> = (0..m).filter(|&q| read_state[q]).collect();
         let (r, nr) = (read_states.len(), self.read.len());
+        if r == 0 {
+            // Nothing is read: M is the identity.
+            self.coupling.clear();
+            return Ok(());
+        }
         // Row (j, q) of M over the read columns (l, r), in `read` order.
         let row_of = |j: usize, q: usize, out: &mut [f64]| {
             let fy = &derivatives[(j * m + q) * w..(j * m + q) * w + m];
@@ -104,6 +109,9 @@ impl StageLu {
     /// `b ← M⁻¹ b` for one right-hand side in any scalar type; `x` is
     /// working storage (kept by the caller between solves).
     pub fn solve<D: Scalar>(&self, b: &mut [D], x: &mut Vec<D>) {
+        if self.read.is_empty() {
+            return;
+        }
         if self.unread.is_empty() {
             self.lu.solve(b);
             return;
@@ -125,6 +133,9 @@ impl StageLu {
 
     /// `B ← M⁻¹ B` for the row-major `s m × w` matrix `B` (its columns at once).
     pub fn solve_columns(&self, b: &mut [f64], w: usize) {
+        if self.read.is_empty() {
+            return;
+        }
         if self.unread.is_empty() {
             self.lu.solve_columns(b, w);
             return;
@@ -155,6 +166,27 @@ impl StageLu {
 mod tests {
     use super::*;
     use crate::discretise::gauss::Tableau;
+
+    /// With no state read the stage matrix is the identity.
+    #[test]
+    fn nothing_read_solves_as_the_identity() {
+        let (s, m, w) = (2, 2, 3);
+        let interval = Interval {
+            xa: 0.0,
+            h: 0.5,
+            tableau: Tableau::of(s),
+        };
+        let mut lu = StageLu::default();
+        lu.factor(interval, m, &vec![0.0; s * m * w], w)
+            .expect("identity");
+        let b: Vec<f64> = (0..s * m).map(|i| i as f64 - 1.5).collect();
+        let mut x = b.clone();
+        lu.solve(&mut x, &mut Vec::new());
+        assert_eq!(x, b);
+        let mut columns = vec![0.25; s * m * 2];
+        lu.solve_columns(&mut columns, 2);
+        assert_eq!(columns, vec![0.25; s * m * 2]);
+    }
 
     /// `M⁻¹ b` with and without an unread state agrees with a dense solve
     /// of the full matrix, for one vector and for columns.

@@ -116,8 +116,8 @@ impl StageSolver {
     }
 
     /// Solve the stage equations of `interval` by Newton's method from
-    /// `start` (the slopes of a previous solve, usually one global Newton
-    /// step away) or else from the secant slope `(y_b − y_a)/h` (whose stage
+    /// `start` (the slopes of a previous solve moved by their sensitivities,
+    /// see [`super::cache`]) or else from the secant slope `(y_b − y_a)/h` (whose stage
     /// states are the linear interpolant). On success `slopes` hold the
     /// solution and `lu`, `derivatives` the last stage matrix.
     ///
