@@ -15,6 +15,7 @@ use tabor_framework::continuation::{Bounds, Direction, Folds, StepControl};
 use tabor_framework::observe::OnPoint;
 use tabor_framework::prelude::*;
 
+use super::mesh::{clamp_tension, edge_layer};
 use super::model::{Geometry, Micro};
 use super::parameters::MicroParameters;
 use crate::error::ModelError;
@@ -23,9 +24,19 @@ use crate::traction::TractionLaw;
 
 /// Step in `s` (ln of the tension) of the first attempt; failures halve it.
 /// 2 takes ⌈s0/2⌉ steps from `s0 = ln(1 + 10³·scale)` ≥ 6.9 where 1.5 took
-/// ⌈s0/1.5⌉: 3–8 % fewer instructions per cold pull-off, the same F_c on the
-/// 79 of 80 sampled cold pull-offs that converge (docs/notes.md).
+/// ⌈s0/1.5⌉: 3–8 % fewer instructions per cold pull-off, the same F_c on
+/// 80 sampled cold pull-offs (docs/notes.md).
 const STEP: f64 = 2.0;
+/// For a structure with a clamp layer, the added tension is at most this
+/// multiple of the tension the clamp carries near pull-off
+/// ([`clamp_tension`], which the mesh's grading there is sized for), and
+/// never below the 10³ of a weakly adhering film. A larger one makes the
+/// layer `√(D̄/h)` so thin that Newton's residual stalls above the
+/// tolerance: a plate at λ_E = 363, 𝓡_f = 366, D̄ = 0.014 (`h` = 1.3·10⁸
+/// from the adhesion scale) stalled at 5.8·10⁻⁷ in the first steps. Caps
+/// of 10³ … 10⁶ all start it, to the same F_c; at 10² and below the film
+/// is too slack for the flat guess (docs/notes.md).
+const LAYER_TENSION_CAP: f64 = 1e4;
 /// Weight of the states in the arclength of the homotopy continuation.
 const THETA: f64 = 1e-3;
 /// Smallest step before switching to pseudo-arclength.
@@ -48,7 +59,12 @@ pub fn solve_from_flat<L: TractionLaw, S: Structure>(
     let values = MicroParameters::from_values(problem.parameter_values());
     let model = &problem.model().inner;
     let scale = 1.0 + values.adhesion + values.pressure * model.rf;
-    let h0 = 1e3 * scale;
+    let mut h0 = 1e3 * scale;
+    if edge_layer(model).is_some() {
+        // The tension the mesh's clamp grading was sized for.
+        let expected = clamp_tension(&model.start, model.rf);
+        h0 = h0.min(LAYER_TENSION_CAP * expected).max(1e3);
+    }
     let s0 = h0.ln_1p();
     let sides = match model.geometry {
         Geometry::Disc => 1,

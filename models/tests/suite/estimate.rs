@@ -111,3 +111,18 @@ fn a_plate_the_base_mesh_cannot_start_is_confirmed_within_its_estimate() {
         pull.f_c_error
     );
 }
+
+#[test]
+fn a_thin_plate_under_strong_adhesion_starts_and_is_bounded() {
+    // λ_E = 363, 𝓡_f = 366, D̄ = 0.014: the start's added tension, scaled
+    // with the adhesion, used to thin the clamp layer until Newton stalled
+    // (a typed error); capped at a multiple of the clamp's tension it
+    // starts on the default mesh, and the result lies within its estimate.
+    let (problem, pull) = pull_off(Plate { bending: 0.014 }, (363.0, 366.0), DEFAULT_SPACING);
+    let error = (pull.f_c - limit(&problem, &pull)).abs();
+    assert!(
+        error <= pull.f_c_error && pull.f_c_error <= 1e-6 * pull.f_c,
+        "true error {error:e} against {:e}",
+        pull.f_c_error
+    );
+}

@@ -347,19 +347,28 @@ fn a_stiff_strongly_adhering_plate_starts_and_agrees_with_the_sweep() {
 
 #[test]
 fn a_mesh_that_cannot_start_the_plate_is_refined_and_the_result_confirmed() {
-    // λ_E = 1000, D̄ = 1: the start's first solve fails on the default mesh
-    // (its added tension thins the clamp layer below the mesh's spacing);
-    // the pull-off comes from the mesh of half the spacing, confirmed by the
-    // quarter, whose result it returns: that of a problem built there.
-    let refined = pull_off(1000.0, 1.0);
-    let quarter = plate(1000.0, 1.0, DEFAULT_SPACING / 4.0)
+    // λ_E = 31.6, D̄ = 800, 𝓡_f = 169: the start fails on the default mesh,
+    // so the pull-off comes from the mesh of half the spacing, confirmed by
+    // the quarter, whose result it returns: that of a problem built there.
+    let input = input(31.6, 169.0);
+    let at = |spacing: f64| {
+        MicroProblem::rescaled_with(
+            Lj39,
+            Plate { bending: 800.0 },
+            &input,
+            spacing,
+            Scheme::Collocation,
+        )
+        .unwrap()
         .pull_off(&mut ())
-        .unwrap();
+        .unwrap()
+    };
+    let (refined, quarter) = (at(DEFAULT_SPACING), at(DEFAULT_SPACING / 4.0));
     assert_eq!(refined.f_c, quarter.f_c);
     assert!(refined.f_c_error <= 1e-6 * refined.f_c, "{refined:?}");
     assert!(
-        0.99 < refined.f_c && refined.f_c < 1.01,
-        "JKR-type: {}",
+        1.0 < refined.f_c && refined.f_c < 2.0,
+        "between JKR-type and Bradley: {}",
         refined.f_c
     );
 }
