@@ -167,15 +167,19 @@ mod tests {
     use super::*;
     use crate::discretise::gauss::Tableau;
 
+    fn interval(points: usize, h: f64) -> Interval {
+        Interval {
+            xa: 0.2,
+            h,
+            tableau: Tableau::of(points),
+        }
+    }
+
     /// With no state read the stage matrix is the identity.
     #[test]
     fn nothing_read_solves_as_the_identity() {
         let (s, m, w) = (2, 2, 3);
-        let interval = Interval {
-            xa: 0.0,
-            h: 0.5,
-            tableau: Tableau::of(s),
-        };
+        let interval = interval(s, 0.5);
         let mut lu = StageLu::default();
         lu.factor(interval, m, &vec![0.0; s * m * w], w)
             .expect("identity");
@@ -193,11 +197,7 @@ mod tests {
     #[test]
     fn eliminated_states_solve_like_the_full_matrix() {
         let (s, m, w) = (3, 3, 4);
-        let interval = Interval {
-            xa: 0.2,
-            h: 0.3,
-            tableau: Tableau::of(s),
-        };
+        let interval = interval(s, 0.3);
         for unread in [None, Some(2), Some(0)] {
             let mut derivatives = vec![0.0; s * m * w];
             for (i, d) in derivatives.iter_mut().enumerate() {
