@@ -77,6 +77,9 @@ fn bounded<S: Structure>(structure: S, lambda_e: f64, spacing: f64) {
 #[test]
 fn the_estimate_bounds_the_true_error_where_the_base_mesh_places_the_maximum_well() {
     bounded(Membrane, 1.0, DEFAULT_SPACING);
+    // The split geometry deep in the JKR-type regime (true error 1.8e-8
+    // against 3.9e-8 measured).
+    bounded(Membrane, 100.0, DEFAULT_SPACING);
     // A flat maximum (F'' = −2.4e-5 in Δ) on a plate with a clamp layer.
     bounded(Plate { bending: 0.1 }, 100.0, DEFAULT_SPACING);
 }
