@@ -29,14 +29,19 @@ use crate::traction::TractionLaw;
 const STEP: f64 = 2.0;
 /// For a structure with a clamp layer, the added tension is at most this
 /// multiple of the tension the clamp carries near pull-off
-/// ([`clamp_tension`], which the mesh's grading there is sized for), and
-/// never below the 10³ of a weakly adhering film. A larger one makes the
+/// ([`clamp_tension`], which the mesh's grading there is sized for), where
+/// that is above [`LAYER_TENSION_FLOOR`]. A larger one makes the
 /// layer `√(D̄/h)` so thin that Newton's residual stalls above the
 /// tolerance: a plate at λ_E = 363, 𝓡_f = 366, D̄ = 0.014 (`h` = 1.3·10⁸
 /// from the adhesion scale) stalled at 5.8·10⁻⁷ in the first steps. Caps
 /// of 10³ … 10⁶ all start it, to the same F_c; at 10² and below the film
 /// is too slack for the flat guess (docs/notes.md).
 const LAYER_TENSION_CAP: f64 = 1e4;
+/// The cap leaves added tensions up to this alone (every start that
+/// converged before the cap has its tension): lowering them only changed
+/// the start's path (λ_E = 1, D̄ = 0.1: 2·10³ capped to 10³ took 11 % more
+/// instructions, F_c the same).
+const LAYER_TENSION_FLOOR: f64 = 1e4;
 /// Weight of the states in the arclength of the homotopy continuation.
 const THETA: f64 = 1e-3;
 /// Smallest step before switching to pseudo-arclength.
@@ -63,7 +68,7 @@ pub fn solve_from_flat<L: TractionLaw, S: Structure>(
     if edge_layer(model).is_some() {
         // The tension the mesh's clamp grading was sized for.
         let expected = clamp_tension(&model.start, model.rf);
-        h0 = h0.min(LAYER_TENSION_CAP * expected).max(1e3);
+        h0 = h0.min((LAYER_TENSION_CAP * expected).max(LAYER_TENSION_FLOOR));
     }
     let s0 = h0.ln_1p();
     let sides = match model.geometry {
