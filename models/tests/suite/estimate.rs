@@ -129,3 +129,32 @@ fn a_thin_plate_under_strong_adhesion_starts_and_is_bounded() {
         pull.f_c_error
     );
 }
+
+#[test]
+fn a_seeded_sample_of_plates_lies_within_its_estimates() {
+    // λ_E ∈ [0.1, 10³], D̄ ∈ [10⁻², 10], 𝓡_f ∈ [30, 500], log-uniform: each
+    // F_c within its estimate of the limit of three halvings (measured for
+    // the first ten of this seed: true errors 0.25–0.52 of the estimates).
+    let mut state: u64 = 1_234_567;
+    let mut log_between = |lo: f64, hi: f64| {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        lo * (hi / lo).powf((state >> 11) as f64 / (1u64 << 53) as f64)
+    };
+    for _ in 0..6 {
+        let (lambda_e, bending, rf_bar) = (
+            log_between(0.1, 1e3),
+            log_between(1e-2, 10.0),
+            log_between(30.0, 500.0),
+        );
+        let (problem, pull) = pull_off(Plate { bending }, (lambda_e, rf_bar), DEFAULT_SPACING);
+        let error = (pull.f_c - limit(&problem, &pull)).abs();
+        assert!(
+            error <= pull.f_c_error && pull.f_c > 0.0 && pull.f_c <= 2.0,
+            "λ_E {lambda_e} D̄ {bending} 𝓡_f {rf_bar}: F_c {} ± {:e}, true error {error:e}",
+            pull.f_c,
+            pull.f_c_error
+        );
+    }
+}
