@@ -24,8 +24,17 @@ fn pull_off<S: Structure>(
         rf_bar,
         nu: 0.165,
     };
+    pull_off_at(structure, &input, spacing)
+}
+
+/// The pull-off at `input` on the mesh of `spacing` alone.
+fn pull_off_at<S: Structure>(
+    structure: S,
+    input: &Dimensionless,
+    spacing: f64,
+) -> (MicroProblem<Lj39, S>, PullOff) {
     let mut problem =
-        MicroProblem::rescaled_with(Lj39, structure, &input, spacing, Scheme::Collocation).unwrap();
+        MicroProblem::rescaled_with(Lj39, structure, input, spacing, Scheme::Collocation).unwrap();
     problem.tolerance = f64::INFINITY;
     let pull = problem.pull_off(&mut ()).unwrap();
     assert_eq!(pull.kind, PullOffKind::ForceMaximum);
@@ -135,13 +144,8 @@ fn a_seeded_sample_of_plates_lies_within_its_estimates() {
     // λ_E ∈ [0.1, 10³], D̄ ∈ [10⁻², 10], 𝓡_f ∈ [30, 500], log-uniform: each
     // F_c within its estimate of the limit of three halvings (measured for
     // the first ten of this seed: true errors 0.25–0.52 of the estimates).
-    let mut state: u64 = 1_234_567;
-    let mut log_between = |lo: f64, hi: f64| {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo * (hi / lo).powf((state >> 11) as f64 / (1u64 << 53) as f64)
-    };
+    let mut uniform = crate::seeded::uniform(1_234_567);
+    let mut log_between = |lo: f64, hi: f64| lo * (hi / lo).powf(uniform());
     for _ in 0..6 {
         let (lambda_e, bending, rf_bar) = (
             log_between(0.1, 1e3),
@@ -153,6 +157,44 @@ fn a_seeded_sample_of_plates_lies_within_its_estimates() {
         assert!(
             error <= pull.f_c_error && pull.f_c > 0.0 && pull.f_c <= 2.0,
             "λ_E {lambda_e} D̄ {bending} 𝓡_f {rf_bar}: F_c {} ± {:e}, true error {error:e}",
+            pull.f_c,
+            pull.f_c_error
+        );
+    }
+}
+
+#[test]
+fn a_seeded_sample_of_membranes_with_pretension_and_pressure_lies_within_its_estimates() {
+    // λ_E ∈ [10⁻², 10³], λ_T ∈ [0.1, 10³] or none, λ_p ∈ [0.1, 10³] or
+    // none, 𝓡_f ∈ [30, 1000], log-uniform (measured for the first fourteen
+    // of this seed: true errors 0.43–0.51 of the estimates, halvings at
+    // order 3.9–4.0).
+    let mut uniform = crate::seeded::uniform(7_654_321);
+    for _ in 0..6 {
+        let lambda_e = 1e-2 * 1e5f64.powf(uniform());
+        let lambda_t = if uniform() < 0.4 {
+            f64::INFINITY
+        } else {
+            0.1 * 1e4f64.powf(uniform())
+        };
+        let lambda_p = if uniform() < 0.5 {
+            f64::INFINITY
+        } else {
+            0.1 * 1e4f64.powf(uniform())
+        };
+        let rf_bar = 30.0 * (1000.0f64 / 30.0).powf(uniform());
+        let input = Dimensionless {
+            lambda_e,
+            lambda_t,
+            lambda_p,
+            rf_bar,
+            nu: 0.165,
+        };
+        let (problem, pull) = pull_off_at(Membrane, &input, DEFAULT_SPACING);
+        let error = (pull.f_c - limit(&problem, &pull)).abs();
+        assert!(
+            error <= pull.f_c_error,
+            "{input:?}: F_c {} ± {:e}, true error {error:e}",
             pull.f_c,
             pull.f_c_error
         );

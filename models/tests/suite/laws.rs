@@ -191,13 +191,7 @@ fn lj_4_10_is_cut_at_its_own_contact_gap() {
 
 #[test]
 fn a_seeded_sample_of_laws_is_consistent_with_exact_contact_gaps() {
-    let mut state: u64 = 0x1a35_f00d;
-    let mut uniform = || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut uniform = crate::seeded::uniform(0x1a35_f00d);
     let mut laws = Vec::new();
     for _ in 0..40 {
         let n = 2 + (uniform() * 12.0) as i32;

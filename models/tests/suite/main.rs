@@ -17,6 +17,7 @@ mod plate_macro;
 mod plate_pressure;
 mod plate_stretch;
 mod plate_stretch_inputs;
+mod seeded;
 mod si_table;
 mod structure;
 mod trust;

@@ -98,13 +98,7 @@ fn a_tighter_tolerance_refines_the_mesh_and_stays_inside_the_error_bar() {
 /// tabor-validation --example box_grid`.
 #[test]
 fn a_seeded_sample_of_the_box_gives_checked_values_or_typed_limits() {
-    let mut state: u64 = 0x5eed_7ab0;
-    let mut uniform = || {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut uniform = crate::seeded::uniform(0x5eed_7ab0);
     let mut log_between = |lo: f64, hi: f64, none: bool| {
         let u = uniform();
         if none && u < 0.3 {
