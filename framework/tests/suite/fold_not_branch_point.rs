@@ -2,19 +2,11 @@
 //! branch through its fold reports the fold and no bifurcation.
 
 use tabor_framework::prelude::*;
-use tabor_framework::testing::{Bratu, BRATU_FOLD};
+use tabor_framework::testing::{at_zero, Bratu, BRATU_FOLD};
 
 #[test]
 fn a_fold_is_not_a_branch_point() {
-    let mesh = Mesh::uniform(0.0, 1.0, 40).unwrap();
-    let mut problem = BvpProblem::new(Bratu, Scheme::Collocation, mesh).unwrap();
-    problem.set("lambda", 0.5).unwrap();
-    let start = problem
-        .solve(
-            &Guess::Function(&|_| vec![0.0, 0.0]),
-            &NewtonOptions::default(),
-        )
-        .unwrap();
+    let (problem, start) = at_zero(Bratu, Scheme::Collocation, 40, "lambda").unwrap();
     let options = ContinuationOptions {
         step: StepControl {
             initial: 0.1,
