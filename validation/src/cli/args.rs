@@ -7,6 +7,8 @@
 use std::path::PathBuf;
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
+
+use super::value::{number, text};
 use clap::{Parser, Subcommand};
 use tabor_models::app::{MapAxis, Swept, Unknown};
 
@@ -54,7 +56,7 @@ pub enum Command {
         #[command(flatten)]
         params: Params,
         /// Relative tolerance on F_c (the mesh is refined until the error estimate meets it).
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = number())]
         tol: Option<f64>,
         /// Print one JSON object.
         #[arg(long)]
@@ -67,10 +69,10 @@ pub enum Command {
         #[arg(value_parser = swept())]
         parameter: Swept,
         /// First value.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = number())]
         from: f64,
         /// Last value.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = number())]
         to: f64,
         /// Number of log-spaced points (>= 2).
         #[arg(long, default_value_t = 11)]
@@ -95,13 +97,13 @@ pub enum Command {
         #[arg(long, value_parser = map_axis())]
         x: MapAxis,
         /// Its range, FROM:TO (log-spaced).
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = text())]
         x_range: String,
         /// The parameter along y (one row per value).
         #[arg(long, value_parser = map_axis())]
         y: MapAxis,
         /// Its range, FROM:TO.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = text())]
         y_range: String,
         /// Grid points, NXxNY.
         #[arg(long, default_value = "21x21")]
@@ -119,7 +121,7 @@ pub enum Command {
         #[arg(long)]
         html: Option<PathBuf>,
         /// A point to mark on the heatmap, X,Y.
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = text())]
         mark: Option<String>,
         /// Parallel jobs (rows at once); default: all cores.
         #[arg(long)]
@@ -132,7 +134,7 @@ pub enum Command {
         #[command(flatten)]
         params: Params,
         /// Largest H (default: a little past pull-off).
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = number())]
         h_max: Option<f64>,
         /// CSV output (columns H,F,stable).
         #[arg(long)]
@@ -167,7 +169,7 @@ pub enum Command {
         #[command(flatten)]
         params: MacroParams,
         /// Largest contact radius A of the branch (default min(4, 0.9 R_f bar)).
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = number())]
         a_max: Option<f64>,
         /// Print one JSON object.
         #[arg(long)]
@@ -208,7 +210,7 @@ pub enum Command {
         #[arg(long)]
         html: Option<PathBuf>,
         /// Relative tolerance on every F_c (default 1e-6, as pulloff).
-        #[arg(long, allow_hyphen_values = true)]
+        #[arg(long, allow_hyphen_values = true, value_parser = number())]
         tol: Option<f64>,
         /// Print one JSON object.
         #[arg(long)]

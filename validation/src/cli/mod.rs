@@ -3,11 +3,12 @@
 
 mod args;
 mod params;
+mod value;
 
 use std::process::ExitCode;
 
 pub use args::{Cli, Command};
-use clap::Parser;
+use clap::{CommandFactory, Parser};
 pub use params::{InferParams, MacroParams, Params};
 
 use crate::exit::{self, JobError};
@@ -165,10 +166,13 @@ fn one_line(e: &clap::Error) -> String {
 
 /// The whole program: parse the arguments, run, and say how it went.
 pub fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let args: Vec<std::ffi::OsString> = std::env::args_os().collect();
+    let cli = match Cli::try_parse_from(&args) {
         Ok(cli) => cli,
         Err(e) if e.use_stderr() => {
-            eprintln!("{}", one_line(&e));
+            let line =
+                value::option_without_value(&Cli::command(), &args).unwrap_or_else(|| one_line(&e));
+            eprintln!("{line}");
             return ExitCode::from(exit::BAD_INPUT);
         }
         Err(e) => {

@@ -70,6 +70,19 @@ fn command_line_corpus() {
             vec!["pulloff", "--lambda-e", "-1", "--rf-bar", "100"],
             "--lambda-e = -1 is outside",
         ),
+        // An option that lost its value to the next option is named.
+        (
+            vec!["pulloff", "--et", "50", "--gamma", "--rs", "1e-6"],
+            "--gamma: no value given (the next argument is the option --rs)",
+        ),
+        (
+            vec!["infer", "--force", "--et", "50", "--rs", "1e-6"],
+            "--force: no value given (the next argument is the option --et)",
+        ),
+        (
+            sweep(&["--points", "--out", csv]),
+            "--points: no value given",
+        ),
         (
             vec!["pulloff", "--lambda-e", "NaN", "--rf-bar", "100"],
             "--lambda-e = NaN",
