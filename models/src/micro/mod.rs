@@ -23,7 +23,8 @@ pub use mesh::{micro_mesh, DEFAULT_SPACING};
 pub use model::{Geometry, Micro};
 pub use parameters::MicroParameters;
 pub use problem::{
-    MicroProblem, DEFAULT_TOLERANCE, FULL_SPLIT_LAMBDA, MAX_REFINEMENTS, SPLIT_LAMBDA, START_OFFSET,
+    refinements_for, MicroProblem, DEFAULT_TOLERANCE, FULL_SPLIT_LAMBDA, MAX_REFINEMENTS,
+    SPLIT_LAMBDA, START_OFFSET,
 };
 pub use pulloff::{PullOff, PullOffKind};
 pub use retraction::Retraction;

@@ -47,15 +47,26 @@ pub struct MicroProblem<L: TractionLaw, S: Structure = Membrane> {
     /// Fine spacing the mesh was built from.
     pub spacing: f64,
     /// Relative tolerance on F_c: the mesh is refined (spacing halved, up
-    /// to [`MAX_REFINEMENTS`] times) until the error estimate meets it.
+    /// to [`refinements_for`] it times) until the error estimate meets it.
     pub tolerance: f64,
 }
 
 /// Default relative tolerance on F_c.
 pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 
-/// Halvings of the spacing a pull-off may take to meet its tolerance.
+/// Halvings of the spacing a pull-off may take to meet the default
+/// tolerance (or to start where the base mesh fails).
 pub const MAX_REFINEMENTS: usize = 3;
+
+/// Halvings a pull-off may take to meet `tolerance`: [`MAX_REFINEMENTS`]
+/// down to [`DEFAULT_TOLERANCE`], and one more per factor 16 below it, the
+/// gain of one halving for the order-4 Lobatto scheme (higher orders meet
+/// the tolerance in fewer). At 1e-10 the default case (λ_E = 1, 𝓡_f = 100)
+/// needs four: 4.3e-10 after three.
+pub fn refinements_for(tolerance: f64) -> usize {
+    let tighter = (DEFAULT_TOLERANCE / tolerance).log2() / 4.0;
+    MAX_REFINEMENTS + tighter.max(0.0).ceil() as usize
+}
 
 impl<L: TractionLaw> MicroProblem<L> {
     /// The rescaled problem of Appendix B for the membrane.

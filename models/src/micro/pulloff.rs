@@ -19,7 +19,7 @@ use tabor_framework::prelude::*;
 use super::checks::{self, MAX_CONTACT};
 use super::model::{Geometry, Micro};
 use super::parameters::MicroParameters;
-use super::problem::{MicroProblem, MAX_REFINEMENTS};
+use super::problem::{refinements_for, MicroProblem, MAX_REFINEMENTS};
 use super::refined::refined_maximum;
 use crate::error::ModelError;
 use crate::structure::Structure;
@@ -215,7 +215,7 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
 
     /// A located pull-off point made a checked result: its value and
     /// estimate from the base and halved meshes, the spacing halved (up to
-    /// [`MAX_REFINEMENTS`] times, the point re-located on each finer mesh)
+    /// [`refinements_for`] the tolerance times, the point re-located on each finer mesh)
     /// until the estimate meets the tolerance, then [`checks::check`].
     ///
     /// # Errors
@@ -228,12 +228,13 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
     ) -> Result<PullOff, ModelError> {
         let mut level = self.clone();
         let mut pull = level.finish_pull_off(coarse, kind, branch_steps)?;
-        for refinement in 0..=MAX_REFINEMENTS {
+        let refinements = refinements_for(self.tolerance);
+        for refinement in 0..=refinements {
             checks::check(&level, &pull)?;
             if relative_error(&pull) <= self.tolerance {
                 return Ok(pull);
             }
-            if refinement == MAX_REFINEMENTS {
+            if refinement == refinements {
                 break;
             }
             let finer = level.with_geometry(level.geometry(), level.spacing / 2.0)?;

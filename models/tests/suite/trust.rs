@@ -89,6 +89,12 @@ fn a_tighter_tolerance_refines_the_mesh_and_stays_inside_the_error_bar() {
     assert!(tight.f_c_error <= 1e-9 * tight.f_c);
     // The default estimate bounds the default value's true error.
     assert!((default.f_c - tight.f_c).abs() <= default.f_c_error + tight.f_c_error);
+    // The tightest tolerance accepted is met too (one halving more than
+    // the default allows: 4.3e-10 after three), inside the 1e-9 bar.
+    micro.tolerance = tabor_models::app::TOLERANCE_RANGE.0;
+    let tightest = micro.pull_off(&mut ()).unwrap();
+    assert!(tightest.f_c_error <= micro.tolerance * tightest.f_c);
+    assert!((tight.f_c - tightest.f_c).abs() <= tight.f_c_error + tightest.f_c_error);
 }
 
 /// A seeded sample of the box (λ_E ∈ [1e-2, 1e2], λ_T and λ_p ∈ [0.1, 1e3]

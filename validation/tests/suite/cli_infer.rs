@@ -116,6 +116,17 @@ fn bad_input_exits_2_naming_what_is_wrong() {
     assert_all_rejected([
         (infer(&["--force", "1e-20"]), "--force = 1e-20 is outside the forces the model reaches for these inputs, [5.33"),
         (infer(&["--force", "1"]), "--force = 1 is outside the forces the model reaches for these inputs, (0, 5.3407e-1] N"),
+        // Only one pull-off computed: the range is open on the other side.
+        (
+            vec!["infer", "--force", "1e-20", "--et", "50", "--rs", "1e-6", "--rf", "10e-6", "--z0", "0.3e-9"],
+            "the forces the model reaches for these inputs, 2.8237e-19 N and more (the search ended at gamma = ",
+        ),
+        // Pull-offs that fail towards the force end the search there (28 s:
+        // each failed start takes its 1000 homotopy steps).
+        (
+            vec!["infer", "--force", "1 mN", "--et", "50", "--rs", "1e-6", "--rf", "10e-6", "--z0", "0.3e-9"],
+            "beyond it: the pull-off failed there: the start stalled",
+        ),
         (infer(&["--force", "-1e-9"]), "--force = -1e-9 is outside (0, inf)"),
         (infer(&["--force", "279.6 N/m"]), "--force = \"279.6 N/m\": unknown unit `N/m`"),
         (infer(&["--force", "2e-7", "--gamma", "0.2"]), "--gamma and --unknown = gamma cannot be combined"),

@@ -7,8 +7,9 @@
 //! secant (Newton at the first point, with the slope of the classical
 //! formula) overshot by 20 % walk towards the root until `r` changes sign
 //! or the range of the unknown ([`Unknown::range`], every λ inside the
-//! accepted range) ends; there a force still out of reach is refused with
-//! the forces at both ends. Brent's method then closes the bracket. Every
+//! accepted range) ends, or a model limit or a failed pull-off ends it
+//! (after halving the step back); there a force still out of reach is
+//! refused with the forces the search computed. Brent's method then closes the bracket. Every
 //! evaluation is a checked pull-off, warm-started from the last.
 
 use super::forward::{Evaluation, Forward};
@@ -141,29 +142,35 @@ pub fn solve(
     let mut edges = (x_lo, x_hi);
     let mut limit = None;
     // A model limit (the contact at the clamp, the peak before the start)
-    // at `to` becomes the end of the range there, and the point retreats
-    // halfway back towards `from`.
+    // or a failed pull-off at `to` becomes the end of the range there, and
+    // the point retreats halfway back towards `from`; after
+    // `MAX_RETREATS` failures the last one is the error.
     let mut attempt = |forward: &mut Forward,
                        seen: &mut Vec<(f64, Evaluation)>,
                        from: f64,
                        mut to: f64,
                        edges: &mut (f64, f64)|
      -> Result<(f64, f64), AppError> {
+        let mut failure = None;
         for _ in 0..MAX_RETREATS {
             match residual(forward, to, seen) {
-                Err(AppError::Input(m)) => {
+                Err(e @ (AppError::Input(_) | AppError::Solver(_))) => {
                     if to > from {
                         edges.1 = to;
                     } else {
                         edges.0 = to;
                     }
-                    limit = Some(m);
+                    limit = Some(match &e {
+                        AppError::Solver(m) => format!("the pull-off failed there: {m}"),
+                        other => other.to_string(),
+                    });
+                    failure = Some(e);
                     to = 0.5 * (from + to);
                 }
                 other => return other.map(|r| (to, r)),
             }
         }
-        Err(AppError::Input(limit.clone().unwrap_or_default()))
+        Err(failure.unwrap_or_else(|| AppError::Input(limit.clone().unwrap_or_default())))
     };
     let x0 = start.x.clamp(x_lo, x_hi);
     // The first point retreats towards the classical γ range's middle.
@@ -201,7 +208,9 @@ pub fn solve(
         last = Some((x, r));
         (x, r) = match attempt(forward, &mut seen, x, next, &mut edges) {
             Ok(point) => point,
-            Err(AppError::Input(_)) => {
+            // The search cannot go further that way: the force lies beyond
+            // what the model computes for these inputs.
+            Err(AppError::Input(_) | AppError::Solver(_)) => {
                 return Err(out_of_reach(target, (x, r), &seen, limit.as_deref()))
             }
             Err(e) => return Err(e),
@@ -257,7 +266,7 @@ pub fn solve(
 }
 
 /// The error for a force out of reach: the search ended at `x` (an end
-/// of the unknown's range, or a model limit) with residual `r`; the range
+/// of the unknown's range, a model limit or a failed pull-off) with residual `r`; the range
 /// gives the force there and the furthest reached the other way (the other
 /// end is not computed: it may lie where a pull-off costs seconds).
 fn out_of_reach(
@@ -275,12 +284,22 @@ fn out_of_reach(
         Some(m) => format!("beyond it: {m}"),
         None => "the end of the accepted λ range".into(),
     };
+    // Only one end of the range is computed; the other is known as far
+    // as the search went.
     let range = if r > 0.0 {
         let top = forces.fold(f64::NEG_INFINITY, f64::max);
-        format!("[{}, at least {}] N", short(at), short(top))
+        if top > at {
+            format!("[{}, at least {}] N", short(at), short(top))
+        } else {
+            format!("{} N and more", short(at))
+        }
     } else {
         let bottom = forces.fold(f64::INFINITY, f64::min);
-        format!("[at most {}, {}] N", short(bottom), short(at))
+        if bottom < at {
+            format!("[at most {}, {}] N", short(bottom), short(at))
+        } else {
+            format!("up to {} N", short(at))
+        }
     };
     AppError::Parameter(ParameterError::new(
         "force",
