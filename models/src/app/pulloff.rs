@@ -4,9 +4,10 @@
 use super::structure::on_structure;
 use super::validity::Validity;
 use super::{AppError, Input};
+use crate::error::{readable, ModelError};
 use crate::micro::{Geometry, PullOff, PullOffKind};
 use crate::structure::Structure;
-use crate::tabor::Regime;
+use crate::tabor::{Dimensionless, Regime};
 use crate::traction::LawSpec;
 
 /// A pull-off result with the Tabor parameters and SI conversions.
@@ -96,6 +97,31 @@ pub fn pull_off(input: &Input) -> Result<(PullOffReport, PullOff), AppError> {
     on_structure!(input.structure, |structure| pull_off_on(input, structure))
 }
 
+/// A model limit (the contact line at the clamp, the force largest at the
+/// pressed-in start) as bad input that names the dimensionless input
+/// which put the pull-off there; other errors as they are.
+fn beyond_the_model(e: ModelError, d: &Dimensionless) -> AppError {
+    match AppError::from(e) {
+        AppError::Input(m) => {
+            let optional = |name: &str, v: f64| {
+                if v.is_finite() {
+                    format!(", {name} = {}", readable(v))
+                } else {
+                    String::new()
+                }
+            };
+            AppError::Input(format!(
+                "{m} (the input: λ_E = {}{}{}, 𝓡_f = {}; a larger 𝓡_f or a smaller λ_E keeps the contact inside the hole)",
+                readable(d.lambda_e),
+                optional("λ_T", d.lambda_t),
+                optional("λ_p", d.lambda_p),
+                readable(d.rf_bar),
+            ))
+        }
+        other => other,
+    }
+}
+
 /// [`pull_off`] on `structure`, the one `input` names.
 fn pull_off_on<S: Structure>(
     input: &Input,
@@ -104,7 +130,9 @@ fn pull_off_on<S: Structure>(
     let started = std::time::Instant::now();
     let d = input.dimensionless;
     let problem = input.problem_on(structure)?;
-    let result = problem.pull_off(&mut ())?;
+    let result = problem
+        .pull_off(&mut ())
+        .map_err(|e| beyond_the_model(e, &d))?;
     let validity = input.si.map(|si| Validity::of(&problem, &result, &si));
     let (force, displacement) = match input.si {
         Some(si) => (

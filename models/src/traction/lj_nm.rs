@@ -18,10 +18,10 @@ impl LjNm {
     /// [`ParameterError`] naming the exponent out of range.
     pub fn new(n: i32, m: i32) -> Result<Self, ParameterError> {
         if n < 2 {
-            return Err(ParameterError::new("n", n as f64, "[2, m)"));
+            return Err(ParameterError::new("n", n as f64, format!("[2, {m})")));
         }
         if m <= n {
-            return Err(ParameterError::new("m", m as f64, "(n, inf)"));
+            return Err(ParameterError::new("m", m as f64, format!("({n}, inf)")));
         }
         Ok(Self { n, m })
     }

@@ -70,6 +70,11 @@ fn command_line_corpus() {
             vec!["pulloff", "--lambda-e", "-1", "--rf-bar", "100"],
             "--lambda-e = -1 is outside",
         ),
+        // A model limit names the input that put the pull-off there.
+        (
+            vec!["pulloff", "--lambda-e", "1e4", "--rf-bar", "100"],
+            "where the sphere covers most of the hole (the input: λ_E = 10000, 𝓡_f = 100;",
+        ),
         // An option that lost its value to the next option is named.
         (
             vec!["pulloff", "--et", "50", "--gamma", "--rs", "1e-6"],

@@ -78,6 +78,30 @@ fn a_bad_law_is_one_line_naming_it() {
         ],
         "error: --law = \"lj-4-10\" is not one of lj-3-9, lj:N,M, morse:RANGE",
     );
+    // An exponent out of range names the other's value as the bound.
+    for (law, message) in [
+        (
+            "lj:9,3",
+            "error: --law = \"lj:9,3\": m = 3 is outside (9, inf)",
+        ),
+        (
+            "lj:1,3",
+            "error: --law = \"lj:1,3\": n = 1 is outside [2, 3)",
+        ),
+    ] {
+        assert_rejected(
+            &[
+                "pulloff",
+                "--lambda-e",
+                "1",
+                "--rf-bar",
+                "100",
+                "--law",
+                law,
+            ],
+            message,
+        );
+    }
 }
 
 #[test]
