@@ -75,7 +75,8 @@ pub fn json(input: &Input) -> Result<(), JobError> {
     print_json(&solve(input)?)
 }
 
-/// `tabor pulloff`: one line, or the JSON object.
+/// `tabor pulloff`: one line (with the SI force and displacement for SI
+/// input), or the JSON object.
 ///
 /// # Errors
 /// [`JobError`] from the solve.
@@ -90,8 +91,17 @@ pub fn line(input: &Input, json: bool) -> Result<(), JobError> {
         }
         _ => String::new(),
     };
+    // The SI force and displacement at pull-off, for SI input only.
+    let si = match (report.pull_off_force_n, report.pull_off_displacement_m) {
+        (Some(force), Some(displacement)) => format!(
+            ", pull-off force {:.4} nN at displacement {:.4} nm",
+            force * 1e9,
+            displacement * 1e9
+        ),
+        _ => String::new(),
+    };
     println!(
-        "F_c = {:.9} +- {:.1e} ({plate}lambda = {:.6}, {}), H_c = {:.4}",
+        "F_c = {:.9} +- {:.1e} ({plate}lambda = {:.6}, {}), H_c = {:.4}{si}",
         report.f_c, report.f_c_error, report.lambda, report.regime, report.h_c
     );
     Ok(())

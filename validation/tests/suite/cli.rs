@@ -25,7 +25,7 @@ fn pulloff_json_has_the_documented_fields() {
 }
 
 #[test]
-fn si_pulloff_json_has_the_force_in_newtons() {
+fn si_pulloff_reports_the_force_and_displacement_in_json_and_in_its_line() {
     // The built-in graphene case (Fig 5 middle): λ_E = 10, F_c ≈ 1.047.
     let (code, out, err) = tabor(&[
         "pulloff", "--et", "340", "--gamma", "0.2125", "--rs", "4e-7", "--rf", "2e-6", "--z0",
@@ -43,6 +43,25 @@ fn si_pulloff_json_has_the_force_in_newtons() {
     assert!((fc - 1.047).abs() < 1e-3, "{fc}");
     assert_eq!(v["geometry"], "split");
     assert_eq!(v["kind"], "force_maximum");
+    // The human line carries the same force and displacement (nN, nm).
+    let (code, line, err) = tabor(&[
+        "pulloff", "--et", "340", "--gamma", "0.2125", "--rs", "4e-7", "--rf", "2e-6", "--z0",
+        "1e-9",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let after = |key: &str| -> f64 {
+        let rest = &line[line.find(key).unwrap_or_else(|| panic!("{key} in {line}")) + key.len()..];
+        rest.split_whitespace().next().unwrap().parse().unwrap()
+    };
+    let displacement = v["pull_off_displacement_m"].as_f64().unwrap();
+    assert!(
+        (after("pull-off force ") / (force * 1e9) - 1.0).abs() < 1e-6,
+        "{line}"
+    );
+    assert!(
+        (after("at displacement ") / (displacement * 1e9) - 1.0).abs() < 1e-6,
+        "{line}"
+    );
 }
 
 /// `--json` on every command that computes: one JSON object on stdout.
