@@ -62,10 +62,11 @@ pub const MAX_REFINEMENTS: usize = 3;
 /// down to [`DEFAULT_TOLERANCE`], and one more per factor 16 below it, the
 /// gain of one halving for the order-4 Lobatto scheme (higher orders meet
 /// the tolerance in fewer). At 1e-10 the default case (λ_E = 1, 𝓡_f = 100)
-/// needs four: 4.3e-10 after three.
+/// needs four: 4.3e-10 after three. At most eight more (256 times the
+/// nodes), whatever the tolerance (a zero one included).
 pub fn refinements_for(tolerance: f64) -> usize {
     let tighter = (DEFAULT_TOLERANCE / tolerance).log2() / 4.0;
-    MAX_REFINEMENTS + tighter.max(0.0).ceil() as usize
+    MAX_REFINEMENTS + tighter.ceil().clamp(0.0, 8.0) as usize
 }
 
 impl<L: TractionLaw> MicroProblem<L> {
@@ -290,5 +291,27 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
     /// The layout in use.
     pub fn geometry(&self) -> Geometry {
         self.problem.model().inner.geometry
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_factor_16_below_the_default_tolerance_allows_one_more_halving() {
+        assert_eq!(refinements_for(1e-2), MAX_REFINEMENTS);
+        assert_eq!(refinements_for(DEFAULT_TOLERANCE), MAX_REFINEMENTS);
+        assert_eq!(
+            refinements_for(DEFAULT_TOLERANCE / 16.0),
+            MAX_REFINEMENTS + 1
+        );
+        assert_eq!(
+            refinements_for(DEFAULT_TOLERANCE / 17.0),
+            MAX_REFINEMENTS + 2
+        );
+        assert_eq!(refinements_for(1e-10), MAX_REFINEMENTS + 4);
+        assert_eq!(refinements_for(0.0), MAX_REFINEMENTS + 8);
+        assert_eq!(refinements_for(f64::INFINITY), MAX_REFINEMENTS);
     }
 }

@@ -215,8 +215,9 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
 
     /// A located pull-off point made a checked result: its value and
     /// estimate from the base and halved meshes, the spacing halved (up to
-    /// [`refinements_for`] the tolerance times, the point re-located on each finer mesh)
-    /// until the estimate meets the tolerance, then [`checks::check`].
+    /// [`refinements_for`] the tolerance times, the point re-located on
+    /// each finer mesh) until the estimate meets the tolerance, then
+    /// [`checks::check`].
     ///
     /// # Errors
     /// [`ModelError::ToleranceNotMet`], a failed check, or a failed solve.

@@ -9,8 +9,9 @@
 //! or the range of the unknown ([`Unknown::range`], every λ inside the
 //! accepted range) ends, or a model limit or a failed pull-off ends it
 //! (after halving the step back); there a force still out of reach is
-//! refused with the forces the search computed. Brent's method then closes the bracket. Every
-//! evaluation is a checked pull-off, warm-started from the last.
+//! refused with the forces the search computed. Brent's method then
+//! closes the bracket. Every evaluation is a checked pull-off,
+//! warm-started from the last.
 
 use super::forward::{Evaluation, Forward};
 use super::root::{brent, Root};
@@ -266,8 +267,8 @@ pub fn solve(
 }
 
 /// The error for a force out of reach: the search ended at `x` (an end
-/// of the unknown's range, a model limit or a failed pull-off) with residual `r`; the range
-/// gives the force there and the furthest reached the other way (the other
+/// of the unknown's range, a model limit or a failed pull-off) with
+/// residual `r`; the range gives the force there and the furthest reached the other way (the other
 /// end is not computed: it may lie where a pull-off costs seconds).
 fn out_of_reach(
     target: &Target,
