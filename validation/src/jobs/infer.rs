@@ -37,21 +37,40 @@ pub fn run(
     Ok(())
 }
 
+/// `v` with nine decimals, or in exponent notation with nine where that
+/// would show fewer than seven significant digits (below 1e-3) or
+/// overflow the column (1e6 and above).
+fn nine_digits(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-3..1e6).contains(&v.abs()) {
+        format!("{v:.9e}")
+    } else {
+        format!("{v:.9}")
+    }
+}
+
 /// The human table of an inversion.
 fn table(r: &InferReport) {
     let name = r.name();
     let unit = if name == "gamma" { "J/m2" } else { "N/m" };
     println!();
     println!(
-        "  {name:<27}{:>14.9} {unit} +- {:.1e} (numerical), sigma {:.3e} (inputs)",
-        r.value, r.value_error, r.value_sigma
+        "  {name:<27}{:>14} {unit} +- {:.1e} (numerical), sigma {:.3e} (inputs)",
+        nine_digits(r.value),
+        r.value_error,
+        r.value_sigma
     );
     println!(
         "  d{name}/dz0                 {:>14.6e} {unit} per m",
         r.dvalue_dz0
     );
-    println!("  gamma DMT  F/(2 pi R_s)    {:>14.9} J/m2", r.gamma_dmt);
-    println!("  gamma JKR  F/(pi R_s)      {:>14.9} J/m2", r.gamma_jkr);
+    println!(
+        "  gamma DMT  F/(2 pi R_s)    {:>14} J/m2",
+        nine_digits(r.gamma_dmt)
+    );
+    println!(
+        "  gamma JKR  F/(pi R_s)      {:>14} J/m2",
+        nine_digits(r.gamma_jkr)
+    );
     println!("  Tabor parameter lambda     {:>14.6}", r.lambda);
     println!("  regime                     {:>14}", r.regime);
     println!(

@@ -59,6 +59,21 @@ fn the_example_force_inverts_to_its_gamma() {
 }
 
 #[test]
+fn the_human_table_shows_a_small_gamma_to_ten_digits() {
+    // A piconewton force: γ ≈ 4e-7 J/m², which nine decimals showed as 0.000000412.
+    let r = json(&infer(&["--force", "1e-12", "--json"]));
+    let (code, out, err) = tabor(&infer(&["--force", "1e-12"]));
+    assert_eq!(code, 0, "{err}");
+    let line = out
+        .lines()
+        .find(|l| l.trim_start().starts_with("gamma "))
+        .unwrap();
+    let shown: f64 = line.split_whitespace().nth(1).unwrap().parse().unwrap();
+    let gamma = r["gamma"].as_f64().unwrap();
+    assert!((shown / gamma - 1.0).abs() < 1e-9, "{line} against {gamma}");
+}
+
+#[test]
 fn uncertainties_in_every_spelling_agree() {
     let sigma = |et: &'static str, force: &'static str| {
         let mut args = vec![
