@@ -7,8 +7,6 @@
 use std::path::PathBuf;
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
-
-use super::value::{number, text};
 use clap::{Parser, Subcommand};
 use tabor_models::app::{MapAxis, Swept, Unknown};
 
@@ -56,7 +54,7 @@ pub enum Command {
         #[command(flatten)]
         params: Params,
         /// Relative tolerance on F_c (the mesh is refined until the error estimate meets it).
-        #[arg(long, allow_hyphen_values = true, value_parser = number())]
+        #[arg(long, allow_hyphen_values = true)]
         tol: Option<f64>,
         /// Print one JSON object.
         #[arg(long)]
@@ -69,10 +67,10 @@ pub enum Command {
         #[arg(value_parser = swept())]
         parameter: Swept,
         /// First value.
-        #[arg(long, allow_hyphen_values = true, value_parser = number())]
+        #[arg(long, allow_hyphen_values = true)]
         from: f64,
         /// Last value.
-        #[arg(long, allow_hyphen_values = true, value_parser = number())]
+        #[arg(long, allow_hyphen_values = true)]
         to: f64,
         /// Number of log-spaced points (>= 2).
         #[arg(long, default_value_t = 11)]
@@ -97,13 +95,13 @@ pub enum Command {
         #[arg(long, value_parser = map_axis())]
         x: MapAxis,
         /// Its range, FROM:TO (log-spaced).
-        #[arg(long, allow_hyphen_values = true, value_parser = text())]
+        #[arg(long, allow_hyphen_values = true)]
         x_range: String,
         /// The parameter along y (one row per value).
         #[arg(long, value_parser = map_axis())]
         y: MapAxis,
         /// Its range, FROM:TO.
-        #[arg(long, allow_hyphen_values = true, value_parser = text())]
+        #[arg(long, allow_hyphen_values = true)]
         y_range: String,
         /// Grid points, NXxNY.
         #[arg(long, default_value = "21x21")]
@@ -121,7 +119,7 @@ pub enum Command {
         #[arg(long)]
         html: Option<PathBuf>,
         /// A point to mark on the heatmap, X,Y.
-        #[arg(long, allow_hyphen_values = true, value_parser = text())]
+        #[arg(long, allow_hyphen_values = true)]
         mark: Option<String>,
         /// Parallel jobs (rows at once); default: all cores.
         #[arg(long)]
@@ -134,7 +132,7 @@ pub enum Command {
         #[command(flatten)]
         params: Params,
         /// Largest H (default: a little past pull-off).
-        #[arg(long, allow_hyphen_values = true, value_parser = number())]
+        #[arg(long, allow_hyphen_values = true)]
         h_max: Option<f64>,
         /// CSV output (columns H,F,stable).
         #[arg(long)]
@@ -169,7 +167,7 @@ pub enum Command {
         #[command(flatten)]
         params: MacroParams,
         /// Largest contact radius A of the branch (default min(4, 0.9 R_f bar)).
-        #[arg(long, allow_hyphen_values = true, value_parser = number())]
+        #[arg(long, allow_hyphen_values = true)]
         a_max: Option<f64>,
         /// Print one JSON object.
         #[arg(long)]
@@ -210,7 +208,7 @@ pub enum Command {
         #[arg(long)]
         html: Option<PathBuf>,
         /// Relative tolerance on every F_c (default 1e-6, as pulloff).
-        #[arg(long, allow_hyphen_values = true, value_parser = number())]
+        #[arg(long, allow_hyphen_values = true)]
         tol: Option<f64>,
         /// Print one JSON object.
         #[arg(long)]

@@ -3,8 +3,6 @@
 //! macro model's groups and the inverse problem's knowns.
 
 use clap::Args;
-
-use super::value::{number, text};
 use tabor_models::app::given::{RawInput, RawMacro};
 use tabor_models::app::infer::Field;
 use tabor_models::app::Unknown;
@@ -15,26 +13,25 @@ use crate::infer_input::RawInfer;
 /// input of the micro model, and its traction law.
 ///
 /// Every number accepts a leading `-` (`-1`, `-inf`), so that a bad value
-/// reaches the range check and its message instead of being read as a flag;
-/// a value that is itself the next option is refused naming both (`value`).
+/// reaches the range check and its message instead of being read as a flag.
 #[derive(Args, Clone)]
 pub struct Params {
     /// λ_E (4.15), dimensionless input.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     lambda_e: Option<f64>,
     /// λ_T (4.16); omitted: no pretension.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     lambda_t: Option<f64>,
     /// λ_p (4.17); omitted: no pressure.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     lambda_p: Option<f64>,
     /// 𝓡_f = R_f/√(z0 R_s).
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     rf_bar: Option<f64>,
     #[command(flatten)]
     si: Si,
     /// LJ equilibrium spacing z0, m.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     z0: Option<f64>,
     /// Traction law: lj-3-9 (default), lj:N,M (Lennard-Jones N-M), morse:RANGE, rydberg:RANGE or table:FILE.csv (columns G,t or g_m,traction_Pa).
     #[arg(long)]
@@ -47,19 +44,19 @@ pub struct Params {
 #[derive(Args, Clone, Copy)]
 struct Bending {
     /// Plate: bending stiffness D, N·m (SI input; graphene 2.24e-19 = 1.4 eV).
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     bending_stiffness: Option<f64>,
     /// Plate: thickness t, m, with --young (D = E t³/12(1-ν²), Et = E t).
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     thickness: Option<f64>,
     /// Plate: Young's modulus E, Pa, with --thickness.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     young: Option<f64>,
     /// Plate: rescaled bending stiffness D̄ = D/(Et z0²).
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     d_bar: Option<f64>,
     /// Plate: bending Tabor parameter λ_D = γR_s²/D (D̄ = λ_E²/λ_D).
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     lambda_d: Option<f64>,
 }
 
@@ -67,25 +64,25 @@ struct Bending {
 #[derive(Args, Clone, Copy)]
 struct Si {
     /// In-plane stiffness Et, N/m.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     et: Option<f64>,
     /// Adhesion energy γ, J/m².
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     gamma: Option<f64>,
     /// Sphere radius R_s, m.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     rs: Option<f64>,
     /// Membrane (hole) radius R_f, m.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     rf: Option<f64>,
     /// Pretension T_pre, N/m (SI input; omitted: none).
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     t_pre: Option<f64>,
     /// Pressure p, Pa (SI input; omitted: none).
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     p: Option<f64>,
     /// Poisson ratio (default 0.165, graphene).
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     nu: Option<f64>,
 }
 
@@ -121,16 +118,16 @@ impl Params {
 #[derive(Args, Clone, Copy)]
 pub struct MacroParams {
     /// Γ = γ/Et, dimensionless input.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     gamma_bar: Option<f64>,
     /// 𝒯_pre = T_pre/Et; omitted: no pretension.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     t_pre_bar: Option<f64>,
     /// P = p R_s/Et; omitted: no pressure.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     p_bar: Option<f64>,
     /// α = R_s/R_f.
-    #[arg(long, allow_hyphen_values = true, value_parser = number())]
+    #[arg(long, allow_hyphen_values = true)]
     alpha: Option<f64>,
     #[command(flatten)]
     si: Si,
@@ -162,37 +159,37 @@ impl MacroParams {
 #[derive(Args, Clone)]
 pub struct InferParams {
     /// Measured pull-off force, tensile magnitude (N, or with a unit: "279.6 nN").
-    #[arg(long, allow_hyphen_values = true, value_parser = text())]
+    #[arg(long, allow_hyphen_values = true)]
     force: Option<String>,
     /// In-plane stiffness Et (N/m).
-    #[arg(long, allow_hyphen_values = true, value_parser = text())]
+    #[arg(long, allow_hyphen_values = true)]
     et: Option<String>,
     /// Adhesion energy γ (J/m²), when Et or T_pre is the unknown.
-    #[arg(long, allow_hyphen_values = true, value_parser = text())]
+    #[arg(long, allow_hyphen_values = true)]
     gamma: Option<String>,
     /// Sphere radius R_s (m).
-    #[arg(long, allow_hyphen_values = true, value_parser = text())]
+    #[arg(long, allow_hyphen_values = true)]
     rs: Option<String>,
     /// Membrane (hole) radius R_f (m).
-    #[arg(long, allow_hyphen_values = true, value_parser = text())]
+    #[arg(long, allow_hyphen_values = true)]
     rf: Option<String>,
     /// LJ equilibrium spacing z0 (m).
-    #[arg(long, allow_hyphen_values = true, value_parser = text())]
+    #[arg(long, allow_hyphen_values = true)]
     z0: Option<String>,
     /// Pretension T_pre (N/m; omitted: none).
-    #[arg(long, allow_hyphen_values = true, value_parser = text())]
+    #[arg(long, allow_hyphen_values = true)]
     t_pre: Option<String>,
     /// Pressure p (Pa; omitted: none).
-    #[arg(long, allow_hyphen_values = true, value_parser = text())]
+    #[arg(long, allow_hyphen_values = true)]
     p: Option<String>,
     /// Poisson ratio (default 0.165).
-    #[arg(long, allow_hyphen_values = true, value_parser = text())]
+    #[arg(long, allow_hyphen_values = true)]
     nu: Option<String>,
     /// Traction law: lj-3-9 (default), lj:N,M or morse:RANGE.
     #[arg(long)]
     law: Option<String>,
     /// A plate's bending stiffness D (N·m, or with a unit: "1.4 eV"; exact); omitted: the membrane.
-    #[arg(long, allow_hyphen_values = true, value_parser = text())]
+    #[arg(long, allow_hyphen_values = true)]
     bending_stiffness: Option<String>,
 }
 

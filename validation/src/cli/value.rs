@@ -1,11 +1,10 @@
-//! Value parsers for the options that accept a leading `-` (so that `-1`
-//! or `-1e-6` reaches the range check and its message instead of being read
-//! as a flag): a value that is itself a long flag means the option was
-//! given none, and is refused naming both.
+//! Naming the option that lost its value: the numeric and quantity
+//! options accept a leading `-` (so that `-1` or `-1e-6` reaches the range
+//! check and its message instead of being read as a flag), so clap takes
+//! the next option as the value of one given none, and reports only what
+//! follows.
 
 use std::ffi::OsString;
-
-use clap::builder::{StringValueParser, TypedValueParser};
 
 /// `Err` if `value` is a long flag (`--name`), the next option.
 fn not_a_flag(value: &str) -> Result<(), String> {
@@ -22,19 +21,6 @@ fn not_a_flag(value: &str) -> Result<(), String> {
     }
 }
 
-/// A number (`f64`'s own spelling, `inf` and `nan` included).
-pub fn number() -> impl TypedValueParser<Value = f64> {
-    StringValueParser::new().try_map(|s| {
-        not_a_flag(&s)?;
-        s.trim().parse::<f64>().map_err(|e| e.to_string())
-    })
-}
-
-/// Text read later (a quantity with a unit, a range, a point).
-pub fn text() -> impl TypedValueParser<Value = String> {
-    StringValueParser::new().try_map(|s| not_a_flag(&s).map(|()| s))
-}
-
 /// Where a command line failed to parse, the first option of `command`'s
 /// subcommand that takes a value but is directly followed by another
 /// option (`--gamma --rs 1e-6`): clap reports only the stray value that
@@ -47,12 +33,8 @@ pub fn option_without_value(command: &clap::Command, args: &[OsString]) -> Optio
         let takes_value = sub
             .get_arguments()
             .any(|a| a.get_long() == Some(name) && a.get_action().takes_values());
-        (takes_value && not_a_flag(pair[1]).is_err()).then(|| {
-            format!(
-                "error: --{name}: no value given (the next argument is the option {})",
-                pair[1]
-            )
-        })
+        let why = not_a_flag(pair[1]).err()?;
+        takes_value.then(|| format!("error: --{name}: {why}"))
     })
 }
 

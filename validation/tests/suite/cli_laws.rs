@@ -66,20 +66,13 @@ fn morse_runs_the_pull_off() {
 
 #[test]
 fn a_bad_law_is_one_line_naming_it() {
-    assert_rejected(
-        &[
-            "pulloff",
-            "--lambda-e",
-            "1",
-            "--rf-bar",
-            "100",
-            "--law",
-            "lj-4-10",
-        ],
-        "error: --law = \"lj-4-10\" is not one of lj-3-9, lj:N,M, morse:RANGE",
-    );
-    // An exponent out of range names the other's value as the bound.
+    // A bad spelling lists the accepted ones; an exponent out of range
+    // names the other's value as the bound.
     for (law, message) in [
+        (
+            "lj-4-10",
+            "error: --law = \"lj-4-10\" is not one of lj-3-9, lj:N,M, morse:RANGE",
+        ),
         (
             "lj:9,3",
             "error: --law = \"lj:9,3\": m = 3 is outside (9, inf)",
