@@ -53,11 +53,50 @@ pub(crate) struct Refined {
     pub gain: f64,
 }
 
+/// The halved mesh's maximum from `centre` (its solution at the base
+/// mesh's Δ_c = `delta`) and the probes at Δ_c ± ε solved by `at`, or
+/// `None` where the parabola through them does not peak within ε or its
+/// vertex misses the predicted gain.
+fn from_probes(
+    at: &impl Fn(f64, &Solution) -> Result<Solution, SolveError>,
+    centre: Solution,
+    f_coarse: f64,
+    delta: f64,
+) -> Option<Refined> {
+    let f0 = force(&centre);
+    let epsilon = PROBE * (1.0 + delta.abs());
+    let (plus, minus) = (
+        at(delta + epsilon, &centre).ok()?,
+        at(delta - epsilon, &centre).ok()?,
+    );
+    let (f_plus, f_minus) = (force(&plus), force(&minus));
+    let slope = (f_plus - f_minus) / (2.0 * epsilon);
+    let curvature = (f_plus - 2.0 * f0 + f_minus) / (epsilon * epsilon);
+    let shift = -slope / curvature;
+    let gain = -slope * slope / (2.0 * curvature);
+    if !(curvature < 0.0 && shift.abs() <= epsilon) {
+        return None;
+    }
+    if gain <= NEGLIGIBLE * (f_coarse - f0).abs() + ROUNDING * f0.abs() {
+        return Some(Refined {
+            solution: centre,
+            gain,
+        });
+    }
+    let vertex = at(delta + shift, &centre).ok()?;
+    let f1 = force(&vertex);
+    let miss = (f1 - f0 - gain).abs();
+    (f1 >= f0 && miss <= MODEL_MISS * gain).then(|| Refined {
+        solution: vertex,
+        gain: miss + ROUNDING * f0.abs(),
+    })
+}
+
 /// The force maximum of `refined` (the halved mesh) from `coarse`, the one
 /// located on the base mesh (see the module documentation).
 ///
 /// # Errors
-/// [`SolveError`] if the solve at Δ_c, or the re-location, fails.
+/// [`SolveError`] if the re-location fails.
 pub(crate) fn refined_maximum<L: TractionLaw, S: Structure>(
     refined: &BvpProblem<Micro<L, S>>,
     coarse: &LocatedFold,
@@ -72,32 +111,12 @@ pub(crate) fn refined_maximum<L: TractionLaw, S: Structure>(
         problem.solve(&Guess::Solution(guess), newton)
     };
     let delta = coarse.solution.params[index::DELTA];
-    let centre = at(delta, &coarse.solution)?;
-    let (f0, f_coarse) = (force(&centre), force(&coarse.solution));
-    let epsilon = PROBE * (1.0 + delta.abs());
-    if let (Ok(plus), Ok(minus)) = (at(delta + epsilon, &centre), at(delta - epsilon, &centre)) {
-        let (f_plus, f_minus) = (force(&plus), force(&minus));
-        let slope = (f_plus - f_minus) / (2.0 * epsilon);
-        let curvature = (f_plus - 2.0 * f0 + f_minus) / (epsilon * epsilon);
-        let shift = -slope / curvature;
-        let gain = -slope * slope / (2.0 * curvature);
-        if curvature < 0.0 && shift.abs() <= epsilon {
-            if gain <= NEGLIGIBLE * (f_coarse - f0).abs() + ROUNDING * f0.abs() {
-                return Ok(Refined {
-                    solution: centre,
-                    gain,
-                });
-            }
-            if let Ok(vertex) = at(delta + shift, &centre) {
-                let f1 = force(&vertex);
-                let miss = (f1 - f0 - gain).abs();
-                if f1 >= f0 && miss <= MODEL_MISS * gain {
-                    return Ok(Refined {
-                        solution: vertex,
-                        gain: miss + ROUNDING * f0.abs(),
-                    });
-                }
-            }
+    // Next to a jump-out fold in Δ (a stiff plate's maximum can lie within
+    // 1e-7 of one in F) the halved mesh may have no solution at Δ_c: then
+    // the maximum is re-located with Δ free, where the problem is regular.
+    if let Ok(centre) = at(delta, &coarse.solution) {
+        if let Some(refined) = from_probes(&at, centre, force(&coarse.solution), delta) {
+            return Ok(refined);
         }
     }
     let located = relocate_extremum(

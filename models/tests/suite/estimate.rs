@@ -140,6 +140,22 @@ fn a_thin_plate_under_strong_adhesion_starts_and_is_bounded() {
 }
 
 #[test]
+fn a_stiff_plate_whose_maximum_borders_its_jump_out_is_bounded() {
+    // λ_E = 149, 𝓡_f = 577, D̄ = 10⁴: the force maximum lies within 1.6e-7
+    // in F of the jump-out fold in Δ, so the halved mesh has no solution at
+    // the base mesh's Δ_c. The plain solve there used to fail the pull-off
+    // (exit 1); the maximum is now re-located with Δ free, and it lies
+    // within its estimate (true error 3.8e-7 against 7.6e-7 measured).
+    let (problem, pull) = pull_off(Plate { bending: 1e4 }, (149.0712, 577.35), DEFAULT_SPACING);
+    let error = (pull.f_c - limit(&problem, &pull)).abs();
+    assert!(
+        error <= pull.f_c_error && pull.f_c_error <= 1e-6 * pull.f_c,
+        "true error {error:e} against {:e}",
+        pull.f_c_error
+    );
+}
+
+#[test]
 fn a_seeded_sample_of_plates_lies_within_its_estimates() {
     // λ_E ∈ [0.1, 10³], D̄ ∈ [10⁻², 10], 𝓡_f ∈ [30, 500], log-uniform: each
     // F_c within its estimate of the limit of three halvings (measured for
