@@ -7,6 +7,7 @@ use tabor_models::app::{self, InferReport};
 
 use crate::exit::JobError;
 use crate::infer_input::RawInfer;
+use crate::jobs::decimals::decimals;
 use crate::jobs::pulloff::print_json;
 use crate::naming::Naming;
 
@@ -37,17 +38,6 @@ pub fn run(
     Ok(())
 }
 
-/// `v` with nine decimals, or in exponent notation with nine where that
-/// would show fewer than seven significant digits (below 1e-3) or
-/// overflow the column (1e6 and above).
-fn nine_digits(v: f64) -> String {
-    if v != 0.0 && v.is_finite() && !(1e-3..1e6).contains(&v.abs()) {
-        format!("{v:.9e}")
-    } else {
-        format!("{v:.9}")
-    }
-}
-
 /// The human table of an inversion.
 fn table(r: &InferReport) {
     let name = r.name();
@@ -55,7 +45,7 @@ fn table(r: &InferReport) {
     println!();
     println!(
         "  {name:<27}{:>14} {unit} +- {:.1e} (numerical), sigma {:.3e} (inputs)",
-        nine_digits(r.value),
+        decimals(r.value, 9),
         r.value_error,
         r.value_sigma
     );
@@ -65,11 +55,11 @@ fn table(r: &InferReport) {
     );
     println!(
         "  gamma DMT  F/(2 pi R_s)    {:>14} J/m2",
-        nine_digits(r.gamma_dmt)
+        decimals(r.gamma_dmt, 9)
     );
     println!(
         "  gamma JKR  F/(pi R_s)      {:>14} J/m2",
-        nine_digits(r.gamma_jkr)
+        decimals(r.gamma_jkr, 9)
     );
     println!("  Tabor parameter lambda     {:>14.6}", r.lambda);
     println!("  regime                     {:>14}", r.regime);

@@ -3,6 +3,7 @@
 
 pub mod bradley;
 pub mod curve;
+pub mod decimals;
 pub mod example;
 pub mod infer;
 pub mod infer_batch;

@@ -3,6 +3,7 @@
 use tabor_models::app::{self, Input, PullOffReport};
 
 use crate::exit::JobError;
+use crate::jobs::decimals::decimals;
 
 /// The pull-off report of `input`, each of its warnings printed as one
 /// stderr line (`warning: largest membrane slope …`).
@@ -101,8 +102,12 @@ pub fn line(input: &Input, json: bool) -> Result<(), JobError> {
         _ => String::new(),
     };
     println!(
-        "F_c = {:.9} +- {:.1e} ({plate}lambda = {:.6}, {}), H_c = {:.4}{si}",
-        report.f_c, report.f_c_error, report.lambda, report.regime, report.h_c
+        "F_c = {:.9} +- {:.1e} ({plate}lambda = {}, {}), H_c = {:.4}{si}",
+        report.f_c,
+        report.f_c_error,
+        decimals(report.lambda, 6),
+        report.regime,
+        report.h_c
     );
     Ok(())
 }
