@@ -4,8 +4,9 @@
 //! The contact radius scales as `√λ` (in units of √(z0 R_s)) and the
 //! contact line has a width of order one, so the fine zone spans
 //! `[0, min(𝓡_f, 2√λ + 8)]` with spacing `h`, and the spacing then grows by
-//! 8 % per interval up to `𝓡_f/25` (at the default `h`; it scales with `h`,
-//! so that refining `h` refines the whole mesh). Below λ = 0.1 (the Bradley-like regime,
+//! 8 % per interval up to `𝓡_f/25` (at the default `h`; the far spacing and
+//! the growth's 8 % both scale with `h` ([`growth`]), so that refining `h`
+//! refines the whole mesh). Below λ = 0.1 (the Bradley-like regime,
 //! no contact line: the traction varies on the scale of the gap, which is
 //! of order one) the fine spacing widens smoothly to `2h` at λ ≤ 0.025. At
 //! the default `h = 0.05` this is 140–300 intervals for F_c to a few 1e-7
@@ -59,9 +60,10 @@ pub fn micro_mesh(
     let narrowing = (1.0 + curvature).sqrt().recip();
     // The far field's spacing, 𝓡_f/25 at the default h, refines with h.
     let far = rf / 25.0 * h / DEFAULT_SPACING;
-    let h = h * (BRADLEY_LAMBDA / lambda).sqrt().clamp(1.0, 2.0) * narrowing;
+    let far_growth = growth(FAR_GROWTH, h);
+    let fine_h = h * (BRADLEY_LAMBDA / lambda).sqrt().clamp(1.0, 2.0) * narrowing;
     let fine_end = ((2.0 * lambda.sqrt() + 8.0) * narrowing).min(rf);
-    let fine = (fine_end / h).ceil().max(1.0) as usize;
+    let fine = (fine_end / fine_h).ceil().max(1.0) as usize;
     let mut nodes: Vec<f64> = (0..=fine)
         .map(|i| fine_end * i as f64 / fine as f64)
         .collect();
@@ -69,7 +71,7 @@ pub fn micro_mesh(
     let mut dx = fine_end / fine as f64;
     let max_dx = far.max(dx);
     while x < rf {
-        dx = (dx * 1.08).min(max_dx);
+        dx = (dx * far_growth).min(max_dx);
         if x + 1.5 * dx >= rf {
             x = rf;
         } else {
@@ -78,17 +80,34 @@ pub fn micro_mesh(
         nodes.push(x);
     }
     match edge_layer {
-        Some(width) => Mesh::from_nodes(graded_at_end(&nodes, layer_spacing(width, h))),
+        Some(width) => Mesh::from_nodes(graded_at_end(&nodes, layer_spacing(width, fine_h), h)),
         None => Mesh::from_nodes(nodes),
     }
+}
+
+/// Growth of the spacing per interval from the fine zone to the far field
+/// (at the default spacing).
+const FAR_GROWTH: f64 = 1.08;
+
+/// A growth factor per interval `base` (at [`DEFAULT_SPACING`]) at fine
+/// spacing `h`: `1 + (base − 1) h / DEFAULT_SPACING`. With the first and
+/// last spacing of a graded zone proportional to `h`, a fixed factor would
+/// keep the zone's number of intervals fixed and leave its interior, where
+/// the spacing is about `(base − 1)` times the distance from the zone's
+/// start, unrefined: halving `h` then did not halve the error there (a
+/// plate's clamp layer at λ_E = 722, D̄ = 16: the estimate stayed at
+/// 9e-8 over six halvings). Scaled, every spacing of the mesh halves with
+/// `h`.
+pub(crate) fn growth(base: f64, h: f64) -> f64 {
+    1.0 + (base - 1.0) * h / DEFAULT_SPACING
 }
 
 /// Intervals per width of a clamp boundary layer at the default spacing
 /// (more as the spacing is refined, so that convergence studies refine it).
 const PER_LAYER: f64 = 4.0;
 
-/// Growth of the spacing per interval away from the clamp in a layer
-/// (faster growth saved nodes at equal F_c errors but lost the
+/// Growth of the spacing per interval away from the clamp in a layer, at
+/// the default spacing ([`growth`]; faster growth saved nodes at equal F_c errors but lost the
 /// pressurised plate's convergence at large loads: docs/plates.md,
 /// "Meshes").
 const LAYER_GROWTH: f64 = 1.08;
@@ -118,14 +137,16 @@ pub(crate) fn edge_layer<L, S: Structure>(model: &Micro<L, S>) -> Option<f64> {
 }
 
 /// `nodes` (increasing) with the intervals next to the last one replaced by
-/// a grading from `spacing` at the end, growing by [`LAYER_GROWTH`] per interval until
-/// it reaches the spacing of the mesh it meets (unchanged where the last
-/// interval is already finer than `spacing`).
-pub(crate) fn graded_at_end(nodes: &[f64], spacing: f64) -> Vec<f64> {
+/// a grading from `spacing` at the end, growing by [`LAYER_GROWTH`] (scaled
+/// to the fine spacing `h`, [`growth`]) per interval until it reaches the
+/// spacing of the mesh it meets (unchanged where the last interval is
+/// already finer than `spacing`).
+pub(crate) fn graded_at_end(nodes: &[f64], spacing: f64, h: f64) -> Vec<f64> {
     let end = nodes[nodes.len() - 1];
     if nodes.len() < 2 || end - nodes[nodes.len() - 2] <= spacing {
         return nodes.to_vec();
     }
+    let layer_growth = growth(LAYER_GROWTH, h);
     let mut tail = vec![end];
     let (mut x, mut dx) = (end, spacing);
     let mut local = dx;
@@ -141,7 +162,7 @@ pub(crate) fn graded_at_end(nodes: &[f64], spacing: f64) -> Vec<f64> {
         }
         tail.push(next);
         x = next;
-        dx *= LAYER_GROWTH;
+        dx *= layer_growth;
     }
     nodes
         .iter()

@@ -62,7 +62,7 @@ pub const MAX_REFINEMENTS: usize = 3;
 /// down to [`DEFAULT_TOLERANCE`], and one more per factor 16 below it, the
 /// gain of one halving for the order-4 Lobatto scheme (higher orders meet
 /// the tolerance in fewer). At 1e-10 the default case (λ_E = 1, 𝓡_f = 100)
-/// needs four: 4.3e-10 after three. At most eight more (256 times the
+/// needs four: 1.8e-10 after three. At most eight more (256 times the
 /// nodes), whatever the tolerance (a zero one included).
 pub fn refinements_for(tolerance: f64) -> usize {
     let tighter = (DEFAULT_TOLERANCE / tolerance).log2() / 4.0;

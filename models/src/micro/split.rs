@@ -30,7 +30,7 @@ use tabor_framework::error::MeshError;
 use tabor_framework::mesh::Mesh;
 use tabor_framework::Scalar;
 
-use super::mesh::{graded_at_end, layer_spacing};
+use super::mesh::{graded_at_end, growth, layer_spacing};
 
 /// `(R, dR/dξ)` on the inner side.
 #[inline]
@@ -90,14 +90,15 @@ pub fn outer_stretch(rf: f64, lambda: f64) -> f64 {
 /// the far field then contributes ~2e-7 to F_c at λ = 1, within the default
 /// tolerance 1e-6.
 const MAX_SPACING_PER_H: f64 = 0.8;
-/// Growth of the spacing per interval away from the cut.
+/// Growth of the spacing per interval away from the cut, at the default
+/// spacing (scaled with `h`, see [`growth`]).
 const GROWTH: f64 = 1.1;
 
 /// The ξ-mesh for Tabor parameter `lambda` and outer stretch `stretch`
 /// ([`outer_stretch`]; the far-field spacing shrinks by `1/(1 + stretch)`): radial spacing
 /// `h √(min(1, 10/λ))` at the cut for contact radii up to `2√λ + 2`
 /// (an upper bound of the contact radius along a retraction), growing by
-/// 10 % per interval away from it up to `0.8 h`; and graded towards the
+/// 10 % per interval at the default `h` (scaled with `h`) away from it up to `0.8 h`; and graded towards the
 /// clamp at `ξ = 0` to resolve a structure's boundary layer there of width
 /// `edge_layer` in `ξ` (see [`clamp_width`]).
 ///
@@ -119,6 +120,7 @@ pub fn split_mesh(
     // A stretched outer map spans more decades of R per unit of ξ.
     let max_spacing = MAX_SPACING_PER_H * h / (1.0 + stretch);
     let mut dx = (radial / (2.0 * lambda.sqrt() + 2.0)).min(max_spacing);
+    let cut_growth = growth(GROWTH, h);
     let mut from_cut = vec![0.0];
     let mut x = 0.0;
     while x < 1.0 {
@@ -128,10 +130,10 @@ pub fn split_mesh(
             x += dx;
         }
         from_cut.push(x);
-        dx = (dx * GROWTH).min(max_spacing);
+        dx = (dx * cut_growth).min(max_spacing);
     }
     if let Some(width) = edge_layer {
-        from_cut = graded_at_end(&from_cut, layer_spacing(width, h));
+        from_cut = graded_at_end(&from_cut, layer_spacing(width, h), h);
     }
     Mesh::from_nodes(from_cut.iter().rev().map(|d| 1.0 - d).collect())
 }

@@ -106,12 +106,13 @@ fn the_estimate_bounds_the_true_error_where_the_base_mesh_shifts_the_maximum() {
 }
 
 #[test]
-fn a_plate_the_base_mesh_cannot_start_is_confirmed_within_its_estimate() {
-    // λ_E = 31.6, D̄ = 800, 𝓡_f = 169: the default mesh cannot start it, so
-    // it is computed at half the spacing and confirmed at a quarter. With
-    // the force taken at the base mesh's Δ_c, the two differed by 1.1e-6
-    // against estimates of 2.7e-7 and it was refused; measured now, 2e-9
-    // apart, and the returned value (the quarter's) is bounded.
+fn a_plate_whose_halved_mesh_misses_the_base_maximum_is_bounded() {
+    // λ_E = 31.6, D̄ = 800, 𝓡_f = 169: the halved mesh has no solution at
+    // the base mesh's Δ_c. That used to fail the default mesh, and the
+    // result came from half the spacing, confirmed at a quarter; now the
+    // maximum is re-located on the halved mesh, and the default mesh's
+    // result (measured 3.3e-7 off against its 6.7e-7) lies within its
+    // estimate of the limit of a problem built at a quarter of the spacing.
     let (problem, pull) = pull_off(Plate { bending: 800.0 }, (31.6, 169.0), DEFAULT_SPACING);
     let refined = problem
         .with_geometry(problem.geometry(), DEFAULT_SPACING / 4.0)

@@ -10,6 +10,7 @@ mod hencky;
 mod infer;
 mod laws;
 mod map;
+mod mesh_refinement;
 mod micro;
 mod plate;
 mod plate_limit;

@@ -347,14 +347,16 @@ fn a_stiff_strongly_adhering_plate_starts_and_agrees_with_the_sweep() {
 
 #[test]
 fn a_mesh_that_cannot_start_the_plate_is_refined_and_the_result_confirmed() {
-    // λ_E = 31.6, D̄ = 800, 𝓡_f = 169: the start fails on the default mesh,
-    // so the pull-off comes from the mesh of half the spacing, confirmed by
-    // the quarter, whose result it returns: that of a problem built there.
-    let input = input(31.6, 169.0);
+    // λ_E = 363, D̄ = 0.014, 𝓡_f = 366 on four times the default spacing:
+    // the start fails there (the clamp layer unresolved), so the pull-off
+    // comes from the mesh of half that spacing, confirmed by the next
+    // (the default), whose result it returns: that of a problem built
+    // there. (No input known fails on the default mesh itself.)
+    let input = input(363.0, 366.0);
     let at = |spacing: f64| {
         MicroProblem::rescaled_with(
             Lj39,
-            Plate { bending: 800.0 },
+            Plate { bending: 0.014 },
             &input,
             spacing,
             Scheme::Collocation,
@@ -363,12 +365,12 @@ fn a_mesh_that_cannot_start_the_plate_is_refined_and_the_result_confirmed() {
         .pull_off(&mut ())
         .unwrap()
     };
-    let (refined, quarter) = (at(DEFAULT_SPACING), at(DEFAULT_SPACING / 4.0));
-    assert_eq!(refined.f_c, quarter.f_c);
+    let (refined, default) = (at(4.0 * DEFAULT_SPACING), at(DEFAULT_SPACING));
+    assert_eq!(refined.f_c, default.f_c);
     assert!(refined.f_c_error <= 1e-6 * refined.f_c, "{refined:?}");
     assert!(
-        1.0 < refined.f_c && refined.f_c < 2.0,
-        "between JKR-type and Bradley: {}",
+        0.5 < refined.f_c && refined.f_c < 2.0,
+        "between the macro plate and Bradley: {}",
         refined.f_c
     );
 }

@@ -90,11 +90,24 @@ fn a_tighter_tolerance_refines_the_mesh_and_stays_inside_the_error_bar() {
     // The default estimate bounds the default value's true error.
     assert!((default.f_c - tight.f_c).abs() <= default.f_c_error + tight.f_c_error);
     // The tightest tolerance accepted is met too (one halving more than
-    // the default allows: 4.3e-10 after three), inside the 1e-9 bar.
+    // the default allows: 1.8e-10 after three), inside the 1e-9 bar.
     micro.tolerance = tabor_models::app::TOLERANCE_RANGE.0;
     let tightest = micro.pull_off(&mut ()).unwrap();
     assert!(tightest.f_c_error <= micro.tolerance * tightest.f_c);
     assert!((tight.f_c - tightest.f_c).abs() <= tight.f_c_error + tightest.f_c_error);
+}
+
+#[test]
+fn the_tightest_tolerance_is_met_deep_in_the_jkr_regime() {
+    // λ_E = 100, 𝓡_f = 300: while the refinements left the meshes' graded
+    // zones unrefined, the estimate stalled at 4.4e-9 on 6465 nodes; with
+    // them refined it meets 1e-10 (1.0e-11 on 891 nodes measured).
+    let mut micro = problem(100.0, f64::INFINITY, f64::INFINITY, 300.0);
+    let default = micro.pull_off(&mut ()).unwrap();
+    micro.tolerance = tabor_models::app::TOLERANCE_RANGE.0;
+    let tightest = micro.pull_off(&mut ()).unwrap();
+    assert!(tightest.f_c_error <= micro.tolerance * tightest.f_c);
+    assert!((default.f_c - tightest.f_c).abs() <= default.f_c_error + tightest.f_c_error);
 }
 
 /// A seeded sample of the box (λ_E ∈ [1e-2, 1e2], λ_T and λ_p ∈ [0.1, 1e3]
