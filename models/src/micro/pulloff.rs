@@ -304,7 +304,7 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
         let stationary = kind == PullOffKind::ForceMaximum
             && !(self.bulge.is_some() && self.geometry() == Geometry::Disc);
         let (fine, gain) = if stationary {
-            let maximum = refined_maximum(&refined, &coarse, &self.newton)?;
+            let maximum = refined_maximum(&refined, &coarse, w_c, &self.newton)?;
             (maximum.solution, maximum.gain)
         } else {
             let located = Self::relocate(&refined, kind, &coarse, &self.newton)?;

@@ -26,10 +26,15 @@ use super::parameters::index;
 use crate::structure::Structure;
 use crate::traction::TractionLaw;
 
-/// The probe `ε = PROBE (1 + |Δ_c|)`: the force falls by `F''ε²/2` there
-/// (3e-8 … 2e-6 over λ_E = 0.01 … 100), far above the solves' rounding,
-/// while the cubic term of F spoils the parabola's gain by under 3 %
-/// (ten times this probe underestimated a gain of 1.4e-6 as 3.6e-7).
+/// The probe `ε = PROBE (1 + |Δ_c − W_c|)`, `W_c` the height of a pressure
+/// bulge (0 without): the force falls by `F''ε²/2` there (3e-8 … 2e-6 over
+/// λ_E = 0.01 … 100), far above the solves' rounding, while the cubic term
+/// of F spoils the parabola's gain by under 3 % (ten times this probe
+/// underestimated a gain of 1.4e-6 as 3.6e-7). Measured from the bulge's
+/// apex, not from the flat film: `Δ_c` under a bulge 1.9·10⁴ high (λ_E =
+/// 621, λ_p = 69, 𝓡_f = 372) made the probe 1.9, a hundred times the
+/// maximum's shift between the meshes, and the cubic term hid a gain of
+/// 1.0e-7 behind a parabola's 1.7e-10.
 const PROBE: f64 = 1e-4;
 
 /// Gain, as a share of the two meshes' difference, below which the force
@@ -54,7 +59,7 @@ pub(crate) struct Refined {
 }
 
 /// The halved mesh's maximum from `centre` (its solution at the base
-/// mesh's Δ_c = `delta`) and the probes at Δ_c ± ε solved by `at`, or
+/// mesh's Δ_c = `delta`) and the probes at Δ_c ± `epsilon` solved by `at`, or
 /// `None` where the parabola through them does not peak within ε or its
 /// vertex misses the predicted gain.
 fn from_probes(
@@ -62,9 +67,9 @@ fn from_probes(
     centre: Solution,
     f_coarse: f64,
     delta: f64,
+    epsilon: f64,
 ) -> Option<Refined> {
     let f0 = force(&centre);
-    let epsilon = PROBE * (1.0 + delta.abs());
     let (plus, minus) = (
         at(delta + epsilon, &centre).ok()?,
         at(delta - epsilon, &centre).ok()?,
@@ -93,13 +98,15 @@ fn from_probes(
 }
 
 /// The force maximum of `refined` (the halved mesh) from `coarse`, the one
-/// located on the base mesh (see the module documentation).
+/// located on the base mesh (see the module documentation), under a bulge
+/// of apex height `w_c` (0 without pressure).
 ///
 /// # Errors
 /// [`SolveError`] if the re-location fails.
 pub(crate) fn refined_maximum<L: TractionLaw, S: Structure>(
     refined: &BvpProblem<Micro<L, S>>,
     coarse: &LocatedFold,
+    w_c: f64,
     newton: &NewtonOptions,
 ) -> Result<Refined, SolveError> {
     let n = refined.parameter_values().len();
@@ -115,7 +122,8 @@ pub(crate) fn refined_maximum<L: TractionLaw, S: Structure>(
     // 1e-7 of one in F) the halved mesh may have no solution at Δ_c: then
     // the maximum is re-located with Δ free, where the problem is regular.
     if let Ok(centre) = at(delta, &coarse.solution) {
-        if let Some(refined) = from_probes(&at, centre, force(&coarse.solution), delta) {
+        let epsilon = PROBE * (1.0 + (delta - w_c).abs());
+        if let Some(refined) = from_probes(&at, centre, force(&coarse.solution), delta, epsilon) {
             return Ok(refined);
         }
     }

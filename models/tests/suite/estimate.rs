@@ -157,6 +157,29 @@ fn a_stiff_plate_whose_maximum_borders_its_jump_out_is_bounded() {
 }
 
 #[test]
+fn a_membrane_under_a_high_bulge_is_bounded() {
+    // λ_E = 621, λ_p = 69, 𝓡_f = 372 (split geometry, bulge 1.9e4 high):
+    // the probes for the halved mesh's maximum were scaled with Δ_c, which
+    // holds the bulge's height, and at ±1.9 the cubic term hid the gain of
+    // the maximum's shift. F_c came out 1.0e-7 off against an estimate of
+    // 9.8e-9; scaled from the apex, 2.6e-9 off against 3.8e-9 (measured).
+    let input = Dimensionless {
+        lambda_e: 620.8,
+        lambda_t: f64::INFINITY,
+        lambda_p: 69.04,
+        rf_bar: 372.0,
+        nu: 0.165,
+    };
+    let (problem, pull) = pull_off_at(Membrane, &input, DEFAULT_SPACING);
+    let error = (pull.f_c - limit(&problem, &pull)).abs();
+    assert!(
+        error <= pull.f_c_error,
+        "true error {error:e} against {:e}",
+        pull.f_c_error
+    );
+}
+
+#[test]
 fn a_seeded_sample_of_plates_lies_within_its_estimates() {
     // λ_E ∈ [0.1, 10³], D̄ ∈ [10⁻², 10], 𝓡_f ∈ [30, 500], log-uniform: each
     // F_c within its estimate of the limit of three halvings (measured for

@@ -46,7 +46,11 @@ fn halving_the_spacing_halves_every_interval_of_both_geometries() {
     for _ in 0..40 {
         let rf = log_uniform(u(), 1.0, 3.0);
         let lambda = log_uniform(u(), -3.0, 3.0);
-        let curvature = if u() < 0.3 { log_uniform(u(), -2.0, 1.0) } else { 0.0 };
+        let curvature = if u() < 0.3 {
+            log_uniform(u(), -2.0, 1.0)
+        } else {
+            0.0
+        };
         let layer = (u() < 0.6).then(|| log_uniform(u(), -2.0, 1.0));
         let stretch = 3.0 * u();
         for h in [DEFAULT_SPACING, DEFAULT_SPACING / 2.0] {
