@@ -3,6 +3,57 @@
 
 use thiserror::Error;
 
+/// A stage of a micro-model computation, named in its failures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Stage {
+    /// The first attached state, by the tension homotopy from a flat film.
+    Start,
+    /// The pull-off located on the base mesh, re-located or probed on its
+    /// halving for the value and its estimate.
+    HalvedMesh {
+        /// Nodes of the halved mesh.
+        nodes: usize,
+    },
+    /// The pull-off re-located on a finer base mesh, towards the tolerance.
+    Refinement {
+        /// Nodes of that mesh.
+        nodes: usize,
+    },
+}
+
+impl std::fmt::Display for Stage {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Start => write!(f, "starting from the flat film by the tension homotopy"),
+            Self::HalvedMesh { nodes } => write!(
+                f,
+                "computing the pull-off on the halved mesh ({nodes} nodes) for its error estimate"
+            ),
+            Self::Refinement { nodes } => write!(
+                f,
+                "re-locating the pull-off on a finer mesh ({nodes} nodes) towards the tolerance"
+            ),
+        }
+    }
+}
+
+impl ModelError {
+    /// `self` with a failed solve named as one of `stage`; other errors as
+    /// they are.
+    pub fn during(self, stage: Stage) -> Self {
+        match self {
+            Self::Solve(source) => Self::SolveDuring { stage, source },
+            other => other,
+        }
+    }
+
+    /// Whether this is a failed solve (of any stage).
+    pub fn is_solve(&self) -> bool {
+        matches!(self, Self::Solve(_) | Self::SolveDuring { .. })
+    }
+}
+
 /// A parameter outside the range where a model holds.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub struct ParameterError {
@@ -89,6 +140,14 @@ pub enum ModelError {
     /// A solve failed.
     #[error(transparent)]
     Solve(#[from] tabor_framework::error::SolveError),
+    /// A solve of a named stage of a computation failed.
+    #[error("{source} (while {stage})")]
+    SolveDuring {
+        /// What was being computed.
+        stage: Stage,
+        /// The solve's failure.
+        source: tabor_framework::error::SolveError,
+    },
     /// A continuation failed; the branch so far is kept.
     #[error(transparent)]
     Continuation(#[from] Box<tabor_framework::continuation::ContinuationError>),

@@ -21,7 +21,7 @@ use super::model::{Geometry, Micro};
 use super::parameters::MicroParameters;
 use super::problem::{refinements_for, MicroProblem, MAX_REFINEMENTS};
 use super::refined::refined_maximum;
-use crate::error::ModelError;
+use crate::error::{ModelError, Stage};
 use crate::structure::Structure;
 use crate::traction::TractionLaw;
 
@@ -102,7 +102,7 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
         let mut refinements = 0;
         loop {
             match level.pull_off_on_this_mesh(observer) {
-                Err(ModelError::Solve(_)) if refinements < MAX_REFINEMENTS => {
+                Err(e) if e.is_solve() && refinements < MAX_REFINEMENTS => {
                     level = level.with_geometry(level.geometry(), level.spacing / 2.0)?;
                     refinements += 1;
                 }
@@ -239,7 +239,12 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
                 break;
             }
             let finer = level.with_geometry(level.geometry(), level.spacing / 2.0)?;
-            let located = Self::relocate(&finer.problem, kind, &pull.located, &level.newton)?;
+            let located = Self::relocate(&finer.problem, kind, &pull.located, &level.newton)
+                .map_err(|e| {
+                    ModelError::from(e).during(Stage::Refinement {
+                        nodes: finer.problem.mesh.nodes().len(),
+                    })
+                })?;
             pull = finer.finish_pull_off(located, kind, branch_steps)?;
             level = finer;
         }
@@ -286,7 +291,8 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
     /// it is re-located on the halved mesh.
     ///
     /// # Errors
-    /// [`ModelError::Solve`] if the refined solve fails.
+    /// [`ModelError::SolveDuring`] the [`Stage::HalvedMesh`] if the refined
+    /// solve fails.
     pub(crate) fn finish_pull_off(
         &self,
         coarse: LocatedFold,
@@ -303,11 +309,16 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
         // maximum is re-located with Δ free, as a jump-out always is.
         let stationary = kind == PullOffKind::ForceMaximum
             && !(self.bulge.is_some() && self.geometry() == Geometry::Disc);
+        let during = |e| {
+            ModelError::from(e).during(Stage::HalvedMesh {
+                nodes: refined.mesh.nodes().len(),
+            })
+        };
         let (fine, gain) = if stationary {
-            let maximum = refined_maximum(&refined, &coarse, w_c, &self.newton)?;
+            let maximum = refined_maximum(&refined, &coarse, w_c, &self.newton).map_err(during)?;
             (maximum.solution, maximum.gain)
         } else {
-            let located = Self::relocate(&refined, kind, &coarse, &self.newton)?;
+            let located = Self::relocate(&refined, kind, &coarse, &self.newton).map_err(during)?;
             (located.solution, 0.0)
         };
         let (f_coarse, f_fine) = (checks::force(&coarse.solution), checks::force(&fine));

@@ -7,11 +7,11 @@
 use tabor_framework::continuation::{Bounds, ContinuationError, Direction, StepControl};
 use tabor_framework::prelude::*;
 
-use super::model::Geometry;
+use super::model::{Geometry, Micro};
 use super::parameters::MicroParameters;
 use super::problem::{MicroProblem, START_OFFSET};
 use super::start::solve_from_flat;
-use crate::error::ModelError;
+use crate::error::{ModelError, Stage};
 use crate::structure::Structure;
 use crate::traction::TractionLaw;
 
@@ -27,6 +27,11 @@ const LOCATION_JACOBIAN_REUSE: f64 = 0.25;
 
 /// Smallest contact radius the split geometry follows.
 const MIN_CONTACT: f64 = 0.05;
+
+/// How far out (in Δ) the split geometry's start is tried again where the
+/// homotopy ended on a non-positive contact radius
+/// ([`MicroProblem::attached`]).
+const FURTHER_OUT: [f64; 3] = [0.1, 0.2, 0.3];
 
 /// A computed retraction branch.
 #[derive(Clone, Debug)]
@@ -63,7 +68,7 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
     /// membrane cannot climb a bulge 10⁷ z0 high), else by the homotopy.
     ///
     /// # Errors
-    /// [`ModelError::Solve`] if the homotopy fails.
+    /// [`ModelError::SolveDuring`] the [`Stage::Start`] if the homotopy fails.
     pub fn attached(&self, delta: f64) -> Result<Solution, ModelError> {
         let mut problem = self.problem.clone();
         problem.set("delta", delta)?;
@@ -77,7 +82,60 @@ impl<L: TractionLaw, S: Structure> MicroProblem<L, S> {
                 return Ok(solution);
             }
         }
-        solve_from_flat(&mut problem, &self.newton)
+        let start =
+            solve_from_flat(&mut problem, &self.newton).map_err(|e| e.during(Stage::Start))?;
+        if self.geometry() == Geometry::Disc || MicroParameters::of(&start).contact > 0.0 {
+            return Ok(start);
+        }
+        self.attached_from_further_out(problem, &start)
+    }
+
+    /// The split geometry's attached state at the Δ of `problem` where the
+    /// homotopy there ended on a contact radius `a ≤ 0` (`wrong`): the outer
+    /// side's map then passes through the centre, a solution of the
+    /// equations but not of the film (a plate at λ_E = 274, 𝓡_f = 99,
+    /// D̄ = 8905: a = −1.85 at Δ = 0.8, where Δ = 0.9 gives a = 21.3). The
+    /// homotopy is run at Δ moved out by [`FURTHER_OUT`] steps (while the
+    /// sphere still reaches the cut gap), and Newton brings a positive
+    /// result back to Δ.
+    ///
+    /// # Errors
+    /// [`ModelError::Unverified`] if no such start gives a positive contact
+    /// radius at Δ.
+    fn attached_from_further_out(
+        &self,
+        mut problem: BvpProblem<Micro<L, S>>,
+        wrong: &Solution,
+    ) -> Result<Solution, ModelError> {
+        let delta = MicroParameters::of(wrong).delta;
+        let gap = self.problem.model().inner.law.contact_gap();
+        for step in FURTHER_OUT {
+            if delta + step >= gap {
+                break;
+            }
+            let mut out = problem.clone();
+            out.set("delta", delta + step)?;
+            let Ok(further) = solve_from_flat(&mut out, &self.newton) else {
+                continue;
+            };
+            if MicroParameters::of(&further).contact <= 0.0 {
+                continue;
+            }
+            problem.set_values(&further.params);
+            problem.set("delta", delta)?;
+            if let Ok(back) = problem.solve(&Guess::Solution(&further), &self.newton) {
+                if MicroParameters::of(&back).contact > 0.0 {
+                    return Ok(back);
+                }
+            }
+        }
+        Err(ModelError::Unverified {
+            check: "the start's contact radius is positive".into(),
+            detail: format!(
+                "the tension homotopy at delta = {delta} ended at contact radius {:.4}, and starts further out did not give a positive one",
+                MicroParameters::of(wrong).contact
+            ),
+        })
     }
 
     /// The force–displacement branch through the pull-off: retraction from

@@ -13,6 +13,7 @@ mod map;
 mod mesh_refinement;
 mod micro;
 mod plate;
+mod plate_geometry;
 mod plate_limit;
 mod plate_macro;
 mod plate_pressure;

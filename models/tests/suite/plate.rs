@@ -374,3 +374,29 @@ fn a_mesh_that_cannot_start_the_plate_is_refined_and_the_result_confirmed() {
         refined.f_c
     );
 }
+
+#[test]
+fn a_failed_solve_names_its_stage() {
+    // The plate above on 32 times the default spacing: the pull-off found
+    // after the allowed halvings cannot be re-located on the finer mesh
+    // the tolerance asks for (93 nodes), and the message says so.
+    let input = input(363.0, 366.0);
+    let error = MicroProblem::rescaled_with(
+        Lj39,
+        Plate { bending: 0.014 },
+        &input,
+        32.0 * DEFAULT_SPACING,
+        Scheme::Collocation,
+    )
+    .unwrap()
+    .pull_off(&mut ())
+    .unwrap_err();
+    assert!(error.is_solve(), "{error}");
+    let message = error.to_string();
+    assert!(
+        message.ends_with(
+            "(while re-locating the pull-off on a finer mesh (93 nodes) towards the tolerance)"
+        ),
+        "{message}"
+    );
+}
