@@ -169,8 +169,9 @@ pub enum ModelError {
     },
     /// The force already falls from the first (most pressed-in) point of the
     /// retraction: the maximum lies deeper than the model's start, where the
-    /// sphere covers most of the membrane (a small hole at large λ).
-    #[error("the force is largest at the pressed-in start of the retraction (delta = {delta_start}, F = {force:.6}, contact radius {contact:.4} of R_f = {rf}): the pull-off lies deeper than the model's start H = -0.2, where the sphere covers most of the hole")]
+    /// sphere covers much of the membrane (a small hole at large λ, or a
+    /// stiff plate on one).
+    #[error("the force is largest at the pressed-in start of the retraction (delta = {delta_start}, F = {force:.6}, contact radius {contact:.4} of R_f = {rf}): the pull-off lies deeper than the model's start H = -0.2, where the contact line already lies at {:.0} % of R_f", .contact / .rf * 100.0)]
     PeakBeforeStart {
         /// Displacement of the first point.
         delta_start: f64,

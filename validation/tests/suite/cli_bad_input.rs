@@ -73,7 +73,7 @@ fn command_line_corpus() {
         // A model limit names the input that put the pull-off there.
         (
             vec!["pulloff", "--lambda-e", "1e4", "--rf-bar", "100"],
-            "where the sphere covers most of the hole (the input: λ_E = 10000, 𝓡_f = 100;",
+            "where the contact line already lies at 79 % of R_f (the input: λ_E = 10000, 𝓡_f = 100;",
         ),
         // An option that lost its value to the next option is named.
         (
