@@ -3,6 +3,7 @@
 use std::str::FromStr;
 
 use super::field::Field;
+use super::log_spaced::log_spaced;
 use super::{AppError, Input};
 use crate::error::ParameterError;
 use crate::tabor::{Dimensionless, SiInput};
@@ -203,12 +204,7 @@ impl MapRange {
                 return Err(ParameterError::new(format!("{name}_range"), v, "(0, inf)").into());
             }
         }
-        let (lo, hi) = (self.from.min(self.to), self.from.max(self.to));
-        let n = self.points;
-        let value = |j: usize| lo * (hi / lo).powf(j as f64 / (n - 1) as f64);
-        Ok((0..n)
-            .map(|k| value(if self.from <= self.to { k } else { n - 1 - k }))
-            .collect())
+        Ok(log_spaced(self.from, self.to, self.points))
     }
 }
 

@@ -36,6 +36,7 @@ mod field;
 pub mod given;
 pub mod infer;
 mod input;
+mod log_spaced;
 mod macro_job;
 mod map;
 mod map_axis;

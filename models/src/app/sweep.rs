@@ -6,6 +6,7 @@ use std::str::FromStr;
 
 use serde::ser::{SerializeStruct, Serializer};
 
+use super::log_spaced::log_spaced;
 use super::structure::on_structure;
 use super::sweep_threads::sweep_parallel;
 use super::{AppError, Cancel, StructureChoice};
@@ -163,16 +164,11 @@ impl SweepSpec {
                 }
             })?;
         }
-        // Each value from the lower end, so that a range and its reverse
-        // hold the same numbers.
-        let (lo, hi) = (self.from.min(self.to), self.from.max(self.to));
-        let value = |j: usize| lo * (hi / lo).powf(j as f64 / (points - 1) as f64);
-        let ascending = self.from <= self.to;
-        let inputs: Vec<Dimensionless> = (0..points)
-            .map(|k| {
+        let inputs: Vec<Dimensionless> = log_spaced(self.from, self.to, points)
+            .into_iter()
+            .map(|v| {
                 let mut d = base;
-                let j = if ascending { k } else { points - 1 - k };
-                parameter.set(&mut d, value(j));
+                parameter.set(&mut d, v);
                 d
             })
             .collect();
