@@ -54,6 +54,20 @@ impl ModelError {
     }
 }
 
+/// `, where the contact line already lies at X % of R_f` for a tracked
+/// contact radius (the split geometry), nothing where it is not (0, the
+/// disc's).
+fn contact_share(contact: f64, rf: f64) -> String {
+    if contact > 0.0 {
+        format!(
+            ", where the contact line already lies at {:.0} % of R_f",
+            contact / rf * 100.0
+        )
+    } else {
+        String::new()
+    }
+}
+
 /// A parameter outside the range where a model holds.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub struct ParameterError {
@@ -171,7 +185,7 @@ pub enum ModelError {
     /// retraction: the maximum lies deeper than the model's start, where the
     /// sphere covers much of the membrane (a small hole at large λ, or a
     /// stiff plate on one).
-    #[error("the force is largest at the pressed-in start of the retraction (delta = {delta_start}, F = {force:.6}, contact radius {contact:.4} of R_f = {rf}): the pull-off lies deeper than the model's start H = -0.2, where the contact line already lies at {:.0} % of R_f", .contact / .rf * 100.0)]
+    #[error("the force is largest at the pressed-in start of the retraction (delta = {delta_start}, F = {force:.6}, contact radius {contact:.4} of R_f = {rf}): the pull-off lies deeper than the model's start H = -0.2{}", contact_share(*.contact, *.rf))]
     PeakBeforeStart {
         /// Displacement of the first point.
         delta_start: f64,
@@ -220,4 +234,23 @@ pub enum ModelError {
         /// Largest displacement reached.
         delta_reached: f64,
     },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::ModelError;
+
+    #[test]
+    fn a_peak_before_the_start_gives_the_contact_share_only_where_it_is_tracked() {
+        let peak = |contact| ModelError::PeakBeforeStart {
+            delta_start: 0.8,
+            force: 0.626,
+            contact,
+            rf: 34.3,
+        };
+        assert!(peak(11.4041)
+            .to_string()
+            .ends_with("start H = -0.2, where the contact line already lies at 33 % of R_f"));
+        assert!(peak(0.0).to_string().ends_with("start H = -0.2"));
+    }
 }
