@@ -68,12 +68,12 @@ fn limit<S: Structure>(problem: &MicroProblem<Lj39, S>, pull: &PullOff) -> f64 {
     forces[2] + second / 15.0
 }
 
-/// `F_c` lies within its estimate of the limit (𝓡_f = 100).
-fn bounded<S: Structure>(structure: S, lambda_e: f64, spacing: f64) {
-    let (problem, pull) = pull_off(structure, (lambda_e, 100.0), spacing);
-    let error = (pull.f_c - limit(&problem, &pull)).abs();
+/// Assert that `pull` lies within its estimate of the halving limit of
+/// `problem` (the one it came from, or a finer one).
+fn assert_within_estimate<S: Structure>(problem: &MicroProblem<Lj39, S>, pull: &PullOff) {
+    let error = (pull.f_c - limit(problem, pull)).abs();
     eprintln!(
-        "lambda_E = {lambda_e}, spacing {spacing}: F_c = {} +- {:.2e}, true error {error:.2e}",
+        "F_c = {} +- {:.2e}, true error {error:.2e}",
         pull.f_c, pull.f_c_error
     );
     assert!(
@@ -81,6 +81,13 @@ fn bounded<S: Structure>(structure: S, lambda_e: f64, spacing: f64) {
         "true error {error:e} against the estimate {:e}",
         pull.f_c_error
     );
+}
+
+/// `F_c` lies within its estimate of the limit (𝓡_f = 100).
+fn bounded<S: Structure>(structure: S, lambda_e: f64, spacing: f64) {
+    eprintln!("lambda_E = {lambda_e}, spacing {spacing}:");
+    let (problem, pull) = pull_off(structure, (lambda_e, 100.0), spacing);
+    assert_within_estimate(&problem, &pull);
 }
 
 #[test]
@@ -117,12 +124,7 @@ fn a_plate_whose_halved_mesh_misses_the_base_maximum_is_bounded() {
     let refined = problem
         .with_geometry(problem.geometry(), DEFAULT_SPACING / 4.0)
         .unwrap();
-    let error = (pull.f_c - limit(&refined, &pull)).abs();
-    assert!(
-        error <= pull.f_c_error,
-        "true error {error:e} against {:e}",
-        pull.f_c_error
-    );
+    assert_within_estimate(&refined, &pull);
 }
 
 #[test]
@@ -132,12 +134,8 @@ fn a_thin_plate_under_strong_adhesion_starts_and_is_bounded() {
     // (a typed error); capped at a multiple of the clamp's tension it
     // starts on the default mesh, and the result lies within its estimate.
     let (problem, pull) = pull_off(Plate { bending: 0.014 }, (363.0, 366.0), DEFAULT_SPACING);
-    let error = (pull.f_c - limit(&problem, &pull)).abs();
-    assert!(
-        error <= pull.f_c_error && pull.f_c_error <= 1e-6 * pull.f_c,
-        "true error {error:e} against {:e}",
-        pull.f_c_error
-    );
+    assert_within_estimate(&problem, &pull);
+    assert!(pull.f_c_error <= 1e-6 * pull.f_c, "{:e}", pull.f_c_error);
 }
 
 #[test]
@@ -148,12 +146,8 @@ fn a_stiff_plate_whose_maximum_borders_its_jump_out_is_bounded() {
     // (exit 1); the maximum is now re-located with Δ free, and it lies
     // within its estimate (true error 3.8e-7 against 7.6e-7 measured).
     let (problem, pull) = pull_off(Plate { bending: 1e4 }, (149.0712, 577.35), DEFAULT_SPACING);
-    let error = (pull.f_c - limit(&problem, &pull)).abs();
-    assert!(
-        error <= pull.f_c_error && pull.f_c_error <= 1e-6 * pull.f_c,
-        "true error {error:e} against {:e}",
-        pull.f_c_error
-    );
+    assert_within_estimate(&problem, &pull);
+    assert!(pull.f_c_error <= 1e-6 * pull.f_c, "{:e}", pull.f_c_error);
 }
 
 #[test]
@@ -171,12 +165,7 @@ fn a_membrane_under_a_high_bulge_is_bounded() {
         nu: 0.165,
     };
     let (problem, pull) = pull_off_at(Membrane, &input, DEFAULT_SPACING);
-    let error = (pull.f_c - limit(&problem, &pull)).abs();
-    assert!(
-        error <= pull.f_c_error,
-        "true error {error:e} against {:e}",
-        pull.f_c_error
-    );
+    assert_within_estimate(&problem, &pull);
 }
 
 #[test]

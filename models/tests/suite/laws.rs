@@ -18,6 +18,8 @@ use tabor_models::traction::{
     TractionLaw,
 };
 
+use crate::bars::assert_agree;
+
 fn input(lambda_e: f64) -> Dimensionless {
     Dimensionless {
         lambda_e,
@@ -134,7 +136,7 @@ fn honest_estimates<L: TractionLaw>(law: L) {
         );
     }
     let at_one = &points[2].pull_off;
-    assert!((at_one.f_c - coarse.f_c).abs() <= at_one.f_c_error + coarse.f_c_error);
+    assert_agree(at_one, &coarse);
 }
 
 #[test]

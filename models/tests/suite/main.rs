@@ -5,6 +5,7 @@
 
 mod app;
 mod app_plate;
+mod bars;
 mod estimate;
 mod hencky;
 mod infer;

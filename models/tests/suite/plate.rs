@@ -11,6 +11,8 @@ use tabor_models::structure::{Plate, BENDING};
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::Lj39;
 
+use crate::bars::assert_agree;
+
 fn input(lambda_e: f64, rf_bar: f64) -> Dimensionless {
     Dimensionless {
         lambda_e,
@@ -335,14 +337,7 @@ fn a_stiff_strongly_adhering_plate_starts_and_agrees_with_the_sweep() {
     .unwrap();
     assert!(swept.warm, "the last point came from the warm fold solve");
     let warm = swept.pull_off;
-    assert!(
-        (warm.f_c - cold.f_c).abs() <= warm.f_c_error + cold.f_c_error,
-        "{} ± {:.1e} against {} ± {:.1e}",
-        cold.f_c,
-        cold.f_c_error,
-        warm.f_c,
-        warm.f_c_error
-    );
+    assert_agree(&cold, &warm);
 }
 
 #[test]

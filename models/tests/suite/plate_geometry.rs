@@ -7,6 +7,8 @@ use tabor_models::structure::Plate;
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::Lj39;
 
+use crate::bars::assert_agree;
+
 #[test]
 fn a_stiff_plate_whose_first_start_has_no_contact_line_agrees_with_the_disc() {
     // λ_E = 273.9, 𝓡_f = 99, D̄ = 8905: the split start's homotopy at the
@@ -41,12 +43,5 @@ fn a_stiff_plate_whose_first_start_has_no_contact_line_agrees_with_the_disc() {
         .unwrap()
         .pull_off(&mut ())
         .unwrap();
-    assert!(
-        (on_split.f_c - on_disc.f_c).abs() <= on_split.f_c_error + on_disc.f_c_error,
-        "split {} ± {:.1e}, disc {} ± {:.1e}",
-        on_split.f_c,
-        on_split.f_c_error,
-        on_disc.f_c,
-        on_disc.f_c_error
-    );
+    assert_agree(&on_split, &on_disc);
 }

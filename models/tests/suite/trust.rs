@@ -9,6 +9,8 @@ use tabor_models::micro::{MicroProblem, PullOff, DEFAULT_SPACING, DEFAULT_TOLERA
 use tabor_models::tabor::Dimensionless;
 use tabor_models::traction::Lj39;
 
+use crate::bars::assert_agree;
+
 fn problem(lambda_e: f64, lambda_t: f64, lambda_p: f64, rf_bar: f64) -> MicroProblem<Lj39> {
     let d = Dimensionless {
         lambda_e,
@@ -88,13 +90,19 @@ fn a_tighter_tolerance_refines_the_mesh_and_stays_inside_the_error_bar() {
     assert!(tight.mesh_points > default.mesh_points);
     assert!(tight.f_c_error <= 1e-9 * tight.f_c);
     // The default estimate bounds the default value's true error.
-    assert!((default.f_c - tight.f_c).abs() <= default.f_c_error + tight.f_c_error);
+    assert_agree(&default, &tight);
     // The tightest tolerance accepted is met too (one halving more than
     // the default allows: 1.8e-10 after three), inside the 1e-9 bar.
+    assert_the_tightest_tolerance_met(&mut micro, &tight);
+}
+
+/// Assert that `micro` meets the tightest tolerance accepted, inside the
+/// bar of `looser`, its result at a looser one.
+fn assert_the_tightest_tolerance_met(micro: &mut MicroProblem<Lj39>, looser: &PullOff) {
     micro.tolerance = tabor_models::app::TOLERANCE_RANGE.0;
     let tightest = micro.pull_off(&mut ()).unwrap();
     assert!(tightest.f_c_error <= micro.tolerance * tightest.f_c);
-    assert!((tight.f_c - tightest.f_c).abs() <= tight.f_c_error + tightest.f_c_error);
+    assert_agree(looser, &tightest);
 }
 
 #[test]
@@ -104,10 +112,7 @@ fn the_tightest_tolerance_is_met_deep_in_the_jkr_regime() {
     // them refined it meets 1e-10 (1.0e-11 on 891 nodes measured).
     let mut micro = problem(100.0, f64::INFINITY, f64::INFINITY, 300.0);
     let default = micro.pull_off(&mut ()).unwrap();
-    micro.tolerance = tabor_models::app::TOLERANCE_RANGE.0;
-    let tightest = micro.pull_off(&mut ()).unwrap();
-    assert!(tightest.f_c_error <= micro.tolerance * tightest.f_c);
-    assert!((default.f_c - tightest.f_c).abs() <= default.f_c_error + tightest.f_c_error);
+    assert_the_tightest_tolerance_met(&mut micro, &default);
 }
 
 /// A seeded sample of the box (λ_E ∈ [1e-2, 1e2], λ_T and λ_p ∈ [0.1, 1e3]
