@@ -61,7 +61,7 @@ fn table(r: &InferReport) {
         "  gamma JKR  F/(pi R_s)      {:>14} J/m2",
         decimals(r.gamma_jkr, 9)
     );
-    println!("  Tabor parameter lambda     {:>14.6}", r.lambda);
+    println!("  Tabor parameter lambda     {:>14}", decimals(r.lambda, 6));
     println!("  regime                     {:>14}", r.regime);
     println!(
         "  F_c / (pi gamma R_s)       {:>14.10} +- {:.1e}",
